@@ -116,7 +116,7 @@ DropletRun runDroplet(const DropletSettings& d, scalar c)
         }
     }
     const scalar reference = 0.6*run.R*run.R*d.elongation;
-    run.oscillation = analyseOscillation(run.t, run.deformation, 0.2*reference);
+    run.oscillation = analyseOscillation(run.t, run.deformation, minimumSwingFraction*reference);
     run.runTime = std::chrono::duration<scalar>(std::chrono::steady_clock::now() - started).count();
     return run;
 }
@@ -143,7 +143,7 @@ Calibration calibrateCoefficient
         if (!std::isfinite(e))
         {
             throw Error("no oscillation found at c = " + num(c)
-                        + ": the droplet's deformation never swung back by a fifth of its"
+                        + ": the droplet's deformation never swung back by a tenth of its"
                         " initial value (it keeps its shape, or the run is too short)");
         }
         if (std::abs(e) <= tolerance)

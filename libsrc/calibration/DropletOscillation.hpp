@@ -23,7 +23,7 @@ Description
     amplitude eps; the particle arrangement then starts unstrained in the
     equilibrium shape, so that D swings about the ball's own D rather than
     about a set-up shape that the particle lattice remembers.
-    The minimum swing for an extremum is a fifth of the reference
+    The minimum swing for an extremum is a tenth of the reference
     amplitude (3/5) R^2 eps in both cases.
 
     The run lasts `periods` Rayleigh periods; D is sampled

@@ -97,7 +97,7 @@ const sph::Kernel wendland(std::in_place_type<sph::WendlandC2>, 1.3*l0);
 TEST(SurfaceTension, totalForceOnAnIsolatedRandomCloudIsZero)
 {
     sph::ExplicitForces forces(Vector3::Zero(), 0, l0*l0*l0, wendland, l0, nullptr);
-    forces.setSurfaceTension(tension(), rho0, l0);
+    forces.setSurfaceTension(tension(), rho0, l0, wendland);
     const std::vector<Vector3> x = randomCloud(400, 6*l0, 7);
     const std::vector<Vector3> acc = accelerations(forces, wendland, x);
     // Round-off of a sum of 400 terms of about equal size.
@@ -110,7 +110,7 @@ TEST(SurfaceTension, totalForceOnAnIsolatedRandomCloudIsZero)
 TEST(SurfaceTension, fluidAndWallForcesSumToZeroWithPartialWetting)
 {
     sph::ExplicitForces forces(Vector3::Zero(), 0, l0*l0*l0, wendland, l0, nullptr);
-    forces.setSurfaceTension(tension(0.3), rho0, l0);
+    forces.setSurfaceTension(tension(0.3), rho0, l0, wendland);
     ASSERT_TRUE(forces.needsAttractionWeights());
     std::vector<Vector3> x = randomCloud(300, 6*l0, 11);
     std::vector<scalar> w(x.size(), 1);
@@ -138,13 +138,13 @@ TEST(SurfaceTension, isNotInTheForceLoopWhenSigmaIsZero)
     sph::ExplicitForces forces(Vector3::Zero(), 1e-6, l0*l0*l0, wendland, l0, nullptr);
     sph::SurfaceTensionSettings off = tension();
     off.sigma = 0;
-    forces.setSurfaceTension(off, rho0, l0);
+    forces.setSurfaceTension(off, rho0, l0, wendland);
     EXPECT_EQ(forces.enabledTerms(), (std::vector<std::string>{"gravity", "viscosity"}));
 
-    forces.setSurfaceTension(tension(), rho0, l0);
+    forces.setSurfaceTension(tension(), rho0, l0, wendland);
     EXPECT_EQ(forces.enabledTerms(),
               (std::vector<std::string>{"gravity", "viscosity", "surfaceTension"}));
-    forces.setSurfaceTension(tension(0.5), rho0, l0);
+    forces.setSurfaceTension(tension(0.5), rho0, l0, wendland);
     EXPECT_EQ(forces.enabledTerms(),
               (std::vector<std::string>{"gravity", "viscosity", "surfaceTensionWetting"}));
 
@@ -198,7 +198,7 @@ TEST(SurfaceTension, cancelsInsideAndPullsInwardAtTheSurface)
             for (int k = 0; k < 8; ++k)
                 x.push_back(l0*Vector3(i + 0.5, j + 0.5, k + 0.5));
     sph::ExplicitForces forces(Vector3::Zero(), 0, l0*l0*l0, wendland, l0, nullptr);
-    forces.setSurfaceTension(tension(), rho0, l0);
+    forces.setSurfaceTension(tension(), rho0, l0, wendland);
     const std::vector<Vector3> acc = accelerations(forces, wendland, x);
     const auto index = [](int i, int j, int k) { return std::size_t((i*8 + j)*8 + k); };
     const scalar scale = 1.232*gammaWater/(rho0*l0*l0);
@@ -209,6 +209,66 @@ TEST(SurfaceTension, cancelsInsideAndPullsInwardAtTheSurface)
     const Vector3 face = acc[index(0, 3, 4)] + acc[index(0, 4, 3)];
     EXPECT_GT(face.x(), 0.5*scale);
     EXPECT_LT(std::abs(face.y()) + std::abs(face.z()), 1e-9*face.x());
+}
+
+
+TEST(SurfaceTension, surfaceAttractionWeighsTheSurfaceLayerOnly)
+{
+    std::vector<Vector3> x;
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j)
+            for (int k = 0; k < 8; ++k)
+                x.push_back(l0*Vector3(i + 0.5, j + 0.5, k + 0.5));
+    const auto index = [](int i, int j, int k) { return std::size_t((i*8 + j)*8 + k); };
+    sph::ExplicitForces forces(Vector3::Zero(), 0, l0*l0*l0, wendland, l0, nullptr);
+    sph::SurfaceTensionSettings s = tension();
+    s.model = sph::SurfaceTensionSettings::Model::surfaceAttraction;
+    forces.setSurfaceTension(s, rho0, l0, wendland);
+    ASSERT_TRUE(forces.needsSurfaceWeights());
+    ASSERT_TRUE(forces.needsAttractionWeights());
+
+    std::vector<std::uint32_t> targets(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) targets[i] = std::uint32_t(i);
+    sph::NeighbourList lists(0.1);
+    lists.build(x.data(), x.size(), targets.data(), targets.size(), sph::kernelSupport(wendland));
+    std::vector<scalar> w(x.size(), -1);
+    forces.surfaceWeights(wendland, lists, x.size(), x.data(), w.data());
+    // Full support: the colour is flat, no surface; the face is surface.
+    EXPECT_LT(w[index(3, 4, 3)], 1e-12);
+    EXPECT_EQ(w[index(0, 3, 4)], 1);
+    EXPECT_EQ(w[index(0, 0, 0)], 1);
+    for (const scalar wi : w)
+    {
+        EXPECT_GE(wi, 0);
+        EXPECT_LE(wi, 1);
+    }
+
+    forces.setAttractionWeights(w.data());
+    const std::vector<Vector3> u(x.size(), Vector3::Zero());
+    std::vector<Vector3> acc(x.size());
+    forces.accelerations(wendland, lists, x.size(), x.data(), u.data(), acc.data());
+    EXPECT_LT(momentumImbalance(acc), 1e-14);
+    const scalar scale = 1.232*gammaWater/(rho0*l0*l0);
+    EXPECT_LT(acc[index(3, 4, 3)].norm(), 1e-12*scale);
+    const Vector3 face = acc[index(0, 3, 4)] + acc[index(0, 4, 3)];
+    EXPECT_GT(face.x(), 0.1*scale);
+}
+
+
+TEST(SurfaceTension, refusesAnUnknownModel)
+{
+    sph::test::SolverDicts d;
+    d.sigma = gammaWater;
+    d.hRatio = 1;
+    d.surfaceTensionModel = "csf";
+    sph::ParticleCloud cloud = sph::test::damBreakCloud(d);
+    const std::string msg = sph::test::errorOf([&]
+    {
+        sph::SphSolver solver(cloud, d.sphSchemes(), d.sphSolution(), d.transportProperties(),
+                              d.gravity(), d.sphProperties());
+    });
+    EXPECT_NE(msg.find("surfaceTensionModel"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("surfaceAttraction"), std::string::npos) << msg;
 }
 
 
@@ -269,14 +329,19 @@ void run(sph::SphSolver& solver, scalar endTime)
 } // namespace
 
 
-TEST(SurfaceTension, cubeOfLiquidPullsItselfIntoASphereAtConstantVolume)
+namespace
 {
-    // 10^3 particles of water-like liquid, l0 = 0.1 mm, viscous enough
-    // (nu = 1e-4 m^2/s, Ohnesorge number 0.4) to settle in a few capillary
-    // times rho nu L/gamma = 1.4 ms rather than to ring (sphericity 0.993
-    // after 0.75 ms, 0.998 after 1.5 ms).
+
+//- 10^3 particles of water-like liquid, l0 = 0.1 mm, viscous enough
+//  (nu = 1e-4 m^2/s, Ohnesorge number 0.4) to settle in a few capillary
+//  times rho nu L/gamma = 1.4 ms rather than to ring (attraction:
+//  sphericity 0.993 after 0.75 ms, 0.998 after 1.5 ms).
+void cubePullsItselfIntoASphere(const std::string& model, scalar coefficient)
+{
     sph::test::SolverDicts d = zeroGravityWater(1e-4);
     d.hRatio = 1;
+    d.surfaceTensionModel = model;
+    d.surfaceTensionCoefficient = coefficient;
     sph::ParticleCloud cloud;
     sph::test::fillBox(cloud, Vector3::Zero(), Vector3::Constant(10*l0), l0, rho0,
                        sph::ParticleKind::fluid);
@@ -301,6 +366,21 @@ TEST(SurfaceTension, cubeOfLiquidPullsItselfIntoASphereAtConstantVolume)
     const scalar rhoCore = coreDensity(cloud, end.centroid, Rv - 2.6*l0);
     EXPECT_NEAR(rhoCore/rho0, 1, 0.01);
     EXPECT_EQ(cloud.size(), n);
+}
+
+} // namespace
+
+
+TEST(SurfaceTension, cubeOfLiquidPullsItselfIntoASphereAtConstantVolume)
+{
+    cubePullsItselfIntoASphere("attraction", 1.232);
+}
+
+
+TEST(SurfaceTension, cubePullsItselfIntoASphereUnderSurfaceAttraction)
+{
+    // The coefficient of tutorials/oscillatingDroplet, calibrated for it.
+    cubePullsItselfIntoASphere("surfaceAttraction", 1.53);
 }
 
 

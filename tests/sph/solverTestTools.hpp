@@ -29,6 +29,7 @@ struct SolverDicts
     double sigma = 0;                       // surface tension: off unless > 0
     double surfaceTensionCoefficient = 1.232;
     double wettingFactor = 1;
+    std::string surfaceTensionModel = "attraction";
     Vector3 g = Vector3(0, 0, -9.81);
     int nCorrectors = 5;
     double relaxation = 0.5;
@@ -76,7 +77,8 @@ struct SolverDicts
             "rho0 " + num(rho0) + "; nu " + num(nu) + ";"
           + (sigma > 0 ? " sigma " + num(sigma) + "; surfaceTensionCoefficient "
                          + num(surfaceTensionCoefficient) + "; wettingFactor "
-                         + num(wettingFactor) + ";" : std::string()),
+                         + num(wettingFactor) + "; surfaceTensionModel "
+                         + surfaceTensionModel + ";" : std::string()),
             "transportProperties"
         );
     }

@@ -46,7 +46,7 @@ Usage
 #include "core/dictionary/Dictionary.hpp"
 #include "core/error/error.hpp"
 #include "post/io/PostProcessingFile.hpp"
-#include "sph/forces/SurfaceTension_Kanaya.hpp"
+#include "sph/forces/SurfaceTensionSettings.hpp"
 
 #include <cmath>
 #include <filesystem>

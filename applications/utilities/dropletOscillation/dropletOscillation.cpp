@@ -47,6 +47,14 @@ namespace
 
 std::string sci(double v) { return sph::formatScientific(v, 5); }
 
+//- Where the period comes from (DropletShape.hpp).
+std::string source(const sph::Oscillation& o)
+{
+    const std::string n = std::to_string(o.extrema) + " extrema";
+    return o.fitted ? "damped cosine fitted from t = " + sci(o.fitFrom) + " s, " + n
+                    : "from " + n + " of D";
+}
+
 void run(sph::Application& app)
 {
     const sph::CaseConstants c = sph::readCaseConstants(app.casePath());
@@ -77,12 +85,12 @@ void run(sph::Application& app)
     const sph::scalar R = std::cbrt(3*sph::scalar(particles)/(4*sph::pi))*c.l0;
     const sph::scalar Tr = sph::rayleighPeriod(sigma, c.rho0, R);
     const sph::scalar lamb = sph::lambDampingRate(c.nu, R);
-    // The swing an extremum needs: a fifth of the initial deformation, or
+    // The swing an extremum needs: a tenth of the initial deformation, or
     // of half the largest excursion from it for a drop started round with
     // a velocity (axisymmetricStrain), whose initial D is the ball's own.
     sph::scalar reference = std::abs(D.front());
     for (const sph::scalar d : D) reference = std::max(reference, 0.5*std::abs(d - D.front()));
-    const sph::Oscillation o = sph::analyseOscillation(t, D, 0.2*reference);
+    const sph::Oscillation o = sph::analyseOscillation(t, D, sph::minimumSwingFraction*reference);
 
     sph::PostProcessingFile dat(app.casePath(), "dropletOscillation", times.front().name,
                                 "dropletOscillation.dat",
@@ -96,7 +104,7 @@ void run(sph::Application& app)
     {
         dat.comment("measured period " + sci(o.period) + " s (error "
                     + sph::formatFixed(100*(o.period/Tr - 1), 2) + " %), decay rate "
-                    + sci(o.dampingRate) + " 1/s, from " + std::to_string(o.extrema) + " extrema of D");
+                    + sci(o.dampingRate) + " 1/s, " + source(o));
     }
     dat.comment("extent: max - min + l0 [m]; deformation D = Ixx - (Iyy + Izz)/2 [m^2]");
     for (std::size_t i = 0; i < t.size(); ++i)
@@ -110,13 +118,13 @@ void run(sph::Application& app)
     if (o.valid())
     {
         std::cout << "Measured period     " << sci(o.period) << " s (error "
-                  << sph::formatFixed(100*(o.period/Tr - 1), 2) << " %, " << o.extrema << " extrema)\n"
+                  << sph::formatFixed(100*(o.period/Tr - 1), 2) << " %, " << source(o) << ")\n"
                   << "Amplitude decay     " << sci(o.dampingRate) << " 1/s (Lamb 5 nu/R^2 = "
                   << sci(lamb) << " 1/s)\n";
     }
     else
     {
-        std::cout << "No oscillation: fewer than three extrema of D (swings of more than a fifth"
+        std::cout << "No oscillation: fewer than three extrema of D (swings of more than a tenth"
                      " of the initial deformation, or of half the largest excursion from it) in"
                      " the selected times\n";
     }

@@ -2,6 +2,8 @@
 
 #include "core/error/error.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -45,6 +47,79 @@ DropletShape dropletShape(const ParticleCloud& cloud, scalar l0)
     s.moments /= scalar(s.particles);
     return s;
 }
+
+
+namespace
+{
+
+//- Residual sum of squares of the best B + exp(-rate t)(a cos + b sin) for
+//  fixed omega and rate (normal equations of the three linear unknowns).
+scalar fitResidual(const std::vector<scalar>& t, const std::vector<scalar>& s,
+                   std::size_t first, scalar omega, scalar rate)
+{
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+    scalar ss = 0;
+    for (std::size_t i = first; i < t.size(); ++i)
+    {
+        const scalar tau = t[i] - t[first];
+        const scalar e = std::exp(-rate*tau);
+        const Eigen::Vector3d f(1, e*std::cos(omega*tau), e*std::sin(omega*tau));
+        A += f*f.transpose();
+        rhs += f*s[i];
+        ss += s[i]*s[i];
+    }
+    const Eigen::Vector3d c = A.ldlt().solve(rhs);
+    return std::max(ss - c.dot(rhs), scalar(0));
+}
+
+
+//- o's period and decay rate from the damped cosine fitted to the samples
+//  from the first extremum on (see analyseOscillation).
+void fitDampedCosine(const std::vector<scalar>& t, const std::vector<scalar>& s, Oscillation& o)
+{
+    std::size_t first = 0;
+    while (first < t.size() && t[first] < o.extremumTimes.front()) ++first;
+    if (t.size() - first < 8) return;
+
+    const scalar omega0 = 2*pi/o.period;
+    scalar omegaLo = 0.5*omega0, omegaHi = 2*omega0;
+    scalar rateLo = 0, rateHi = omega0;
+    scalar bestOmega = omega0, bestRate = 0;
+    scalar best = std::numeric_limits<scalar>::max();
+    const int n = 40;
+    for (int round = 0; round < 6; ++round)
+    {
+        for (int i = 0; i <= n; ++i)
+        {
+            const scalar omega = omegaLo + (omegaHi - omegaLo)*i/n;
+            for (int j = 0; j <= n; ++j)
+            {
+                const scalar rate = rateLo + (rateHi - rateLo)*j/n;
+                const scalar r = fitResidual(t, s, first, omega, rate);
+                if (r < best)
+                {
+                    best = r;
+                    bestOmega = omega;
+                    bestRate = rate;
+                }
+            }
+        }
+        // Zoom in on the best point, four grid cells wide.
+        const scalar dOmega = 2*(omegaHi - omegaLo)/n, dRate = 2*(rateHi - rateLo)/n;
+        omegaLo = bestOmega - dOmega;
+        omegaHi = bestOmega + dOmega;
+        rateLo = std::max(bestRate - dRate, scalar(0));
+        rateHi = bestRate + dRate;
+    }
+    o.period = 2*pi/bestOmega;
+    o.dampingRate = bestRate;
+    o.fitted = true;
+    o.fitFrom = t[first];
+    o.rmsResidual = std::sqrt(best/scalar(t.size() - first));
+}
+
+} // namespace
 
 
 Oscillation analyseOscillation(const std::vector<scalar>& t, const std::vector<scalar>& s,
@@ -118,8 +193,11 @@ Oscillation analyseOscillation(const std::vector<scalar>& t, const std::vector<s
     {
         o.dampingRate = -(n*sty - st*sy)/(n*stt - st*st);
     }
+    if (o.valid()) fitDampedCosine(t, s, o);
     return o;
 }
+
+
 
 
 scalar rayleighPeriod(scalar gamma, scalar rho, scalar R, int l)

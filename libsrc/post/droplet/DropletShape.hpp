@@ -23,6 +23,14 @@ Description
     removes a constant offset (the lattice sphere's own D is not exactly
     0); a least-squares line through log(amplitude) against the mid time
     gives the amplitude decay rate.
+    With three extrema or more, these estimates are then replaced by the
+    damped cosine s = B + exp(-rate t)(a cos(omega t) + b sin(omega t))
+    fitted by least squares to every sample from the first extremum on
+    (the first half swing carries the start-up transient of the particle
+    surface). Each sample counts, not only the extrema, so the period is
+    much less sensitive to the jitter of a small droplet's particles.
+    omega and rate are searched on successively finer grids around the
+    extrema's estimate (omega in [0.5, 2] times it); a, b and B are linear.
 
     Theory (METHOD.md section 6): Rayleigh, omega^2 = l (l - 1)(l + 2)
     gamma/(rho R^3), 8 gamma/(rho R^3) for l = 2; Lamb's viscous decay of
@@ -81,12 +89,22 @@ struct Oscillation
     scalar firstAmplitude = 0;
     std::vector<scalar> extremumTimes;
 
+    //- The damped-cosine fit: its first time and rms residual (units of s).
+    bool fitted = false;
+    scalar fitFrom = 0;
+    scalar rmsResidual = 0;
+
     //- At least three extrema: a period and a decay rate.
     bool valid() const { return extrema >= 3; }
 };
 
+//- The droplet tools' hysteresis, as a fraction of the initial
+//  deformation: small enough for the swings after a strongly damped first
+//  one, large against the particles' jitter of D.
+constexpr scalar minimumSwingFraction = 0.1;
+
 //- minSwing > 0: the hysteresis above, in the units of s (the droplet
-//  tools use a fifth of the initial deformation).
+//  tools use minimumSwingFraction of the initial deformation).
 Oscillation analyseOscillation(const std::vector<scalar>& t, const std::vector<scalar>& s,
                                scalar minSwing);
 

@@ -1,5 +1,6 @@
 #include "sph/forces/ExplicitForces.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -13,6 +14,10 @@ namespace sph
 
 namespace
 {
+
+// A particle is a full surface particle from half the colour gradient of a
+// flat face on (SurfaceTension_Kanaya.hpp, "Surface weights").
+constexpr scalar surfaceWeightScale = 0.5;
 
 template<class T, class K>
 inline void addPair(Vector3& sum, const T& term, const K& kernel, const PairData& p)
@@ -209,12 +214,25 @@ void ExplicitForces::accelerations
 }
 
 
-void ExplicitForces::setSurfaceTension(const SurfaceTensionSettings& s, scalar rho0, scalar l0)
+void ExplicitForces::setSurfaceTension
+(
+    const SurfaceTensionSettings& s,
+    scalar rho0,
+    scalar l0,
+    const Kernel& kernel
+)
 {
     surfaceTension_.reset();
     surfaceTensionWetting_.reset();
+    surfaceGradient_ = 0;
     if (!s.enabled()) return;
-    if (s.wetting < 1)
+    if (s.model == SurfaceTensionSettings::Model::surfaceAttraction)
+    {
+        surfaceTensionWetting_.emplace(s, rho0, l0);
+        surfaceGradient_ = surfaceWeightScale*flatSurfaceGradient(kernel, l0);
+        volume_ = l0*l0*l0;
+    }
+    else if (s.wetting < 1)
     {
         surfaceTensionWetting_.emplace(s, rho0, l0);
     }
@@ -222,6 +240,60 @@ void ExplicitForces::setSurfaceTension(const SurfaceTensionSettings& s, scalar r
     {
         surfaceTension_.emplace(s, rho0, l0);
     }
+}
+
+
+scalar ExplicitForces::flatSurfaceGradient(const Kernel& kernel, scalar l0)
+{
+    return std::visit([&](const auto& k)
+    {
+        const int n = int(std::ceil(k.support()/l0)) + 1;
+        Vector3 g = Vector3::Zero();
+        for (int i = -n; i <= n; ++i)
+        {
+            for (int j = -n; j <= n; ++j)
+            {
+                for (int m = -n; m <= 0; ++m)
+                {
+                    const Vector3 xab = -l0*Vector3(i, j, m);
+                    g += k.gradW(xab, xab.norm());
+                }
+            }
+        }
+        return l0*l0*l0*g.norm();
+    }, kernel);
+}
+
+
+void ExplicitForces::surfaceWeights
+(
+    const Kernel& kernel,
+    const NeighbourList& lists,
+    std::size_t nTargets,
+    const Vector3* x,
+    scalar* w
+) const
+{
+    const scalar scale = volume_/surfaceGradient_;
+    std::visit([&](const auto& k)
+    {
+        const scalar support2 = k.support()*k.support();
+        #pragma omp parallel for schedule(static)
+        for (std::size_t t = 0; t < nTargets; ++t)
+        {
+            const std::uint32_t a = lists.target(t);
+            const Vector3 xa = x[a];
+            Vector3 g = Vector3::Zero();
+            for (const std::uint32_t* b = lists.begin(t); b != lists.end(t); ++b)
+            {
+                const Vector3 xab = xa - x[*b];
+                const scalar r2 = xab.squaredNorm();
+                if (r2 >= support2) continue;
+                g += k.gradW(xab, std::sqrt(r2));
+            }
+            w[a] = std::min(scale*g.norm(), scalar(1));
+        }
+    }, kernel);
 }
 
 

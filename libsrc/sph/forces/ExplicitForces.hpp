@@ -23,8 +23,9 @@ Usage
     sph::ExplicitForces forces(g, nu, m/rho0, h);    // viscosity on when nu > 0
     // with the options of sphSchemes' viscosity dictionary (may be null):
     sph::ExplicitForces forces(g, nu, m/rho0, kernel, l0, sphSchemes.findDict("viscosity"));
-    forces.setSurfaceTension(settings, rho0, l0);     // SurfaceTension_Kanaya.hpp
+    forces.setSurfaceTension(settings, rho0, l0, kernel);    // SurfaceTensionSettings.hpp
     if (forces.needsAttractionWeights()) forces.setAttractionWeights(w.data());
+    if (forces.needsSurfaceWeights()) forces.surfaceWeights(kernel, lists, nTargets, x, w.data());
     forces.accelerations(kernel, lists, nFluidTargets, x, u, acc);
     \endverbatim
 \*---------------------------------------------------------------------------*/
@@ -65,12 +66,21 @@ public:
     bool viscous() const { return viscosity_.has_value() || viscosityWalls_.has_value(); }
 
     //- Surface tension on when s.enabled(): SurfaceTension_Kanaya, or its
-    //  wetting variant when s.wetting < 1; off otherwise.
-    void setSurfaceTension(const SurfaceTensionSettings& s, scalar rho0, scalar l0);
+    //  weighted variant for partial wetting (s.wetting < 1) or
+    //  surfaceAttraction; off otherwise.
+    void setSurfaceTension(const SurfaceTensionSettings& s, scalar rho0, scalar l0,
+                           const Kernel& kernel);
     bool surfaceTension() const
     {
         return surfaceTension_.has_value() || surfaceTensionWetting_.has_value();
     }
+
+    //- surfaceAttraction needs the surface weights of the targets (from
+    //  surfaceWeights, before each accelerations()) in the attraction
+    //  weights' array, the solids' and ghosts' as for partial wetting.
+    bool needsSurfaceWeights() const { return surfaceGradient_ > 0; }
+    void surfaceWeights(const Kernel& kernel, const NeighbourList& lists,
+                        std::size_t nTargets, const Vector3* x, scalar* w) const;
     //- Partial wetting needs a weight per point (1 liquid, wettingFactor
     //  solid; real particles, then the ghosts), set after every
     //  neighbour-list build; the array must stay in place until the next.
@@ -80,6 +90,10 @@ public:
         return surfaceTensionWetting_ ? surfaceTensionWetting_->wetting() : scalar(1);
     }
     void setAttractionWeights(const scalar* w);
+
+    //- |g| = |sum_b V gradW_ab| of a particle on the flat face of a cubic
+    //  lattice of spacing l0 (V = l0^3).
+    static scalar flatSurfaceGradient(const Kernel& kernel, scalar l0);
 
     //- typeName of each term the particle loop is instantiated with.
     std::vector<std::string> enabledTerms() const;
@@ -96,6 +110,8 @@ private:
     std::optional<Viscosity_Morris1997Walls> viscosityWalls_;
     std::optional<SurfaceTension_Kanaya> surfaceTension_;
     std::optional<SurfaceTension_KanayaWetting> surfaceTensionWetting_;
+    scalar surfaceGradient_ = 0;    // |g| of surface weight 1; 0: no surface weights
+    scalar volume_ = 0;             // l0^3, of the colour gradient
 
     //- fn(terms...) with exactly the enabled terms.
     template<class Fn>

@@ -77,6 +77,22 @@ Description
     cos(theta) = 2 w - 1: w = 1 complete wetting, 0.5 about 90 degrees,
     0 no attraction by the wall (a non-wetting drop).
 
+    Surface weights (surfaceTensionModel surfaceAttraction, an extension
+    of the paper's model). The same pair force with the weight w_a w_b,
+    where w = min(1, |g|/(beta g_flat)) measures how much of a surface a
+    particle is: g = sum_b V gradW_ab is the gradient of the colour
+    sum_b V W_ab, which vanishes inside the liquid, and g_flat is its value
+    on the flat face of a cubic lattice (ExplicitForces::
+    flatSurfaceGradient), beta = 1/2 so that the outer two layers of a
+    flat surface pull fully. Solid particles keep the wetting factor. The
+    attraction then acts in the surface layer only: the interior carries
+    no cohesive pressure of order gamma/l0 and the particle arrangement no
+    shear stiffness from it, so the droplet rings at the capillary
+    frequency instead of the elastic one above, and one coefficient
+    serves every radius and spacing (tutorials/oscillatingDroplet). The
+    pair weight stays symmetric: momentum is conserved as before. The
+    weights are computed at every step, one more neighbour loop.
+
     Time step: sqrt(rho0 l0^3/(2 pi gamma)) (Brackbill et al. 1992),
     times capillaryTimeStepFactor (SphSolver::wantedDeltaT).
 
@@ -86,41 +102,20 @@ Usage
     sigma           [1 0 -2 0 0 0 0] 0.0728;    // gamma [N/m]; 0 (default): off
     #include        "surfaceTensionCalibration" // surfaceTensionCoefficient c
     wettingFactor   1;                          // optional, in [0, 1]
+    surfaceTensionModel attraction;             // optional: | surfaceAttraction
     \endverbatim
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/dictionary/Dictionary.hpp"
 #include "core/primitives/types.hpp"
 #include "sph/forces/ForceTerm.hpp"
-#include "sph/kernels/Kernel.hpp"
+#include "sph/forces/SurfaceTensionSettings.hpp"
 #include "sph/kernels/positivePart.hpp"
 
 #include <algorithm>
 
 namespace sph
 {
-
-//- The entries above, read and checked.
-struct SurfaceTensionSettings
-{
-    scalar sigma = 0;           // gamma [N/m]; 0: off
-    scalar coefficient = 0;     // c = C_A l0^2
-    scalar wetting = 1;         // wettingFactor
-
-    bool enabled() const { return sigma > 0; }
-
-    //- c of the continuum estimate above, 120/(31 pi).
-    static scalar continuumCoefficient();
-
-    //- From transportProperties; with sigma > 0 surfaceTensionCoefficient
-    //  is required and the kernel support must reach 2 l0 (the error is
-    //  at sphSchemes' hRatio).
-    static SurfaceTensionSettings read(const Dictionary& transportProperties,
-                                       const Dictionary& sphSchemes,
-                                       const Kernel& kernel, scalar l0);
-};
-
 
 class SurfaceTension_Kanaya
 {

@@ -149,7 +149,7 @@ SphSolver::SphSolver
 
     const SurfaceTensionSettings tension =
         SurfaceTensionSettings::read(transportProperties, sphSchemes, kernel_, l0_);
-    forces_.setSurfaceTension(tension, rho0_, l0_);
+    forces_.setSurfaceTension(tension, rho0_, l0_, kernel_);
     sigma_ = tension.sigma;
 
     // The walls' velocities are those of their motion from the start.
@@ -441,6 +441,11 @@ void SphSolver::step(scalar dt)
     {
         PhaseTimer timer(profiler_, Phase::forces);
         updateGhosts(u_, false);
+        if (forces_.needsSurfaceWeights())
+        {
+            forces_.surfaceWeights(kernel_, fluidLists_, nTargets, x, attraction_.data());
+            if (halo_.active()) halo_.refreshScalars(attraction_.data(), n);
+        }
         forces_.accelerations(kernel_, fluidLists_, nFluid, x, u, acc_.data());
         const Vector3* acc = acc_.data();
         #pragma omp parallel for schedule(static)

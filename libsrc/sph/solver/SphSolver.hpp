@@ -303,7 +303,7 @@ private:
     std::vector<scalar> P_;
     std::vector<Vector3> dr_;
     std::vector<Vector3> acc_;
-    std::vector<scalar> attraction_;    // wetting weights, with partial wetting only
+    std::vector<scalar> attraction_;    // attraction weights: partial wetting, surfaceAttraction
 
     Statistics stats_;
 

@@ -1,4 +1,4 @@
-#include "sph/forces/SurfaceTension_Kanaya.hpp"
+#include "sph/forces/SurfaceTensionSettings.hpp"
 
 #include <sstream>
 
@@ -8,6 +8,14 @@ namespace sph
 scalar SurfaceTensionSettings::continuumCoefficient()
 {
     return 120/(31*pi);
+}
+
+
+SurfaceTensionSettings::Model SurfaceTensionSettings::readModel(const Dictionary& transportProperties)
+{
+    return transportProperties.getWord("surfaceTensionModel", {"attraction", "surfaceAttraction"},
+                                       "attraction") == "attraction"
+         ? Model::attraction : Model::surfaceAttraction;
 }
 
 
@@ -29,9 +37,11 @@ SurfaceTensionSettings SurfaceTensionSettings::read
     {
         // Entries that belong to the switched-off term are not typos.
         transportProperties.findEntry("surfaceTensionCoefficient");
+        transportProperties.findEntry("surfaceTensionModel");
         transportProperties.findEntry("wettingFactor");
         return s;
     }
+    s.model = readModel(transportProperties);
     if (!transportProperties.found("surfaceTensionCoefficient"))
     {
         transportProperties.fail
@@ -49,7 +59,6 @@ SurfaceTensionSettings SurfaceTensionSettings::read
         transportProperties.fail("wettingFactor", "the wetting factor must lie in [0, 1]"
                                  " (0: walls do not attract, 1: complete wetting)");
     }
-
     const scalar support = kernelSupport(kernel);
     if (support < 2*l0*(1 - 1e-12))
     {

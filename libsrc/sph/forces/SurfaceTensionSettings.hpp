@@ -1,0 +1,59 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The surface-tension entries of constant/transportProperties, read and
+    checked. Two models, both the attraction of SurfaceTension_Kanaya.hpp:
+
+    - attraction (default): the paper's, between every pair of liquid
+      particles;
+    - surfaceAttraction: the same pair force weighted by how much of a
+      surface each particle is, so that the liquid's interior carries no
+      cohesive pressure (SurfaceTension_Kanaya.hpp, "Surface weights").
+
+    c (surfaceTensionCoefficient) is calibrated for each model on a free
+    droplet (calibrateSurfaceTension); continuumCoefficient is the
+    attraction's continuum estimate, the first guess for both.
+
+Usage
+    constant/transportProperties:
+    \verbatim
+    sigma               [1 0 -2 0 0 0 0] 0.0728;   // gamma [N/m]; 0 (default): off
+    surfaceTensionModel attraction;     // optional: attraction | surfaceAttraction
+    #include            "surfaceTensionCalibration" // surfaceTensionCoefficient c
+    wettingFactor       1;              // optional, in [0, 1]
+    \endverbatim
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "core/dictionary/Dictionary.hpp"
+#include "core/primitives/types.hpp"
+#include "sph/kernels/Kernel.hpp"
+
+namespace sph
+{
+
+struct SurfaceTensionSettings
+{
+    enum class Model { attraction, surfaceAttraction };
+
+    scalar sigma = 0;           // gamma [N/m]; 0: off
+    Model model = Model::attraction;
+    scalar coefficient = 0;     // c = C_A l0^2
+    scalar wetting = 1;         // wettingFactor
+
+    bool enabled() const { return sigma > 0; }
+
+    //- c of the continuum estimate of SurfaceTension_Kanaya.hpp, 120/(31 pi).
+    static scalar continuumCoefficient();
+
+    //- From transportProperties; with sigma > 0 surfaceTensionCoefficient
+    //  is required and the kernel support must reach 2 l0 (the error is
+    //  at sphSchemes' hRatio).
+    static SurfaceTensionSettings read(const Dictionary& transportProperties,
+                                       const Dictionary& sphSchemes,
+                                       const Kernel& kernel, scalar l0);
+
+    //- The model named by transportProperties' surfaceTensionModel.
+    static Model readModel(const Dictionary& transportProperties);
+};
+
+} // namespace sph
