@@ -63,11 +63,11 @@ namespace sph
 struct DropletSettings
 {
     //- Nominal radius in particle spacings.
-    scalar radius = 7;
+    scalar radius = 10.5;
     scalar l0 = 1e-4;
     scalar elongation = 0.1;        // eps
     enum class Start { shape, velocity };
-    Start start = Start::shape;
+    Start start = Start::velocity;
     scalar periods = 3;
     int samplesPerPeriod = 40;
     scalar maxCo = 0.2;

@@ -29,6 +29,6 @@ add_test(NAME RunFunctions.behaveAsAllrunScriptsExpect
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkRunFunctions ${PROJECT_SOURCE_DIR})
 
 # Validation cases (each file registers the ctest cases of one tutorial).
-foreach(validation hydrostatic damBreak channels filmThinning)
+foreach(validation hydrostatic damBreak channels filmThinning surfaceTension)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${validation}.cmake OPTIONAL)
 endforeach()

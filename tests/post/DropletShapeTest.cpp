@@ -12,6 +12,35 @@
 using sph::scalar;
 using sph::Vector3;
 
+namespace
+{
+
+//- offset + amplitude exp(-rate t) cos(2 pi t/T + phase) + noise, sampled 40
+//  times a period at t = 0 .. samples T/40.
+struct Signal
+{
+    std::vector<scalar> t, s;
+};
+
+Signal dampedCosine(scalar T, scalar rate, scalar offset, scalar amplitude, scalar phase,
+                    scalar noiseRms, unsigned seed, int samples)
+{
+    std::mt19937 rng(seed);
+    std::normal_distribution<scalar> noise(0, noiseRms);
+    Signal g;
+    for (int i = 0; i <= samples; ++i)
+    {
+        const scalar t = i*T/40;
+        g.t.push_back(t);
+        g.s.push_back(offset + amplitude*std::exp(-rate*t)*std::cos(2*sph::pi*t/T + phase)
+                      + noise(rng));
+    }
+    return g;
+}
+
+} // namespace
+
+
 TEST(DropletShape, deformationOfAStretchedLatticeBallIsThreeFifthsRSquaredEps)
 {
     const scalar l0 = 1e-4, R = 12*l0, eps = 0.1;
@@ -38,13 +67,9 @@ TEST(DropletShape, oscillationGivesPeriodAndDecayOfADampedCosine)
     const scalar T = 4.8e-3, rate = 50, offset = 3e-9, amplitude = 3e-8;
     std::mt19937 rng(3);
     std::normal_distribution<scalar> noise(0, 0.02*amplitude);
-    std::vector<scalar> t, s;
-    for (int i = 0; i <= 120; ++i)
-    {
-        t.push_back(i*T/40);
-        s.push_back(offset + amplitude*std::exp(-rate*t.back())*std::cos(2*sph::pi*t.back()/T)
-                    + noise(rng));
-    }
+    const Signal g = dampedCosine(T, rate, offset, amplitude, 0, 0.02*amplitude, 3, 120);
+    const std::vector<scalar>& t = g.t;
+    const std::vector<scalar>& s = g.s;
     const sph::Oscillation o = sph::analyseOscillation(t, s, 0.2*amplitude);
     ASSERT_TRUE(o.valid());
     EXPECT_EQ(o.extrema, 5u);      // t = T/2, T, 3T/2, 2T, 5T/2
@@ -65,6 +90,26 @@ TEST(DropletShape, oscillationGivesPeriodAndDecayOfADampedCosine)
     for (std::size_t i = 0; i < s.size(); ++i) still[i] = amplitude + noise(rng);
     EXPECT_FALSE(sph::analyseOscillation(t, still, 0.2*amplitude).valid());
 }
+
+TEST(DropletShape, dampedCosineFitReadsThePeriodThroughHeavyJitter)
+{
+    // Jitter of 5 % of the amplitude, a strongly damped swing and an
+    // offset, sampled 40 times a period over four periods.
+    const scalar T = 8.8e-3, rate = 80, offset = -2e-9, amplitude = 6e-8;
+    const Signal g = dampedCosine(T, rate, offset, amplitude, -sph::pi/2, 0.05*amplitude, 5, 160);
+    const sph::Oscillation o =
+        sph::analyseOscillation(g.t, g.s, sph::minimumSwingFraction*amplitude);
+    ASSERT_TRUE(o.valid());
+    EXPECT_TRUE(o.fitted);
+    // From the first sample at or after the first extremum.
+    EXPECT_GE(o.fitFrom, o.extremumTimes.front());
+    EXPECT_LT(o.fitFrom, o.extremumTimes.front() + T/40);
+    EXPECT_NEAR(o.period, T, 0.01*T);
+    EXPECT_NEAR(o.dampingRate, rate, 0.15*rate);
+    // What is left is the jitter.
+    EXPECT_NEAR(o.rmsResidual, 0.05*amplitude, 0.01*amplitude);
+}
+
 
 TEST(DropletShape, rayleighAndLambForWater)
 {

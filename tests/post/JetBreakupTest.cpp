@@ -114,6 +114,30 @@ TEST(JetBreakup, chainOfSpheresAcrossThePeriodicEndGivesOneDropEach)
     }
 }
 
+TEST(JetBreakup, aSmallDropBetweenTwoMainOnesIsASatellite)
+{
+    // Spheres of radius 5 at x = 15 and 45 and of radius 2 at x = 30 in
+    // L = 60: the fastest mode's wavelength holds about 380 particles, so
+    // the small sphere (33 particles, under a quarter of that) is a
+    // satellite and the two others (about 520 each) are main drops.
+    const scalar L = 60;
+    const auto r = [](scalar x)
+    {
+        const scalar dBig = std::min(std::abs(x - 15), std::abs(x - 45));
+        const scalar dSmall = std::abs(x - 30);
+        return std::max(std::sqrt(std::max<scalar>(0, 25 - dBig*dBig)),
+                        std::sqrt(std::max<scalar>(0, 4 - dSmall*dSmall)));
+    };
+    JetBreakupAnalyser jet(settings(L));
+    const JetState& st = jet.analyse(body(L, 5, r));
+    ASSERT_EQ(st.drops, 3u);
+    EXPECT_EQ(st.satellites, 1u);
+    EXPECT_EQ(st.mainDrops(), 2u);
+    EXPECT_LT(st.dropParticles.back(), 40u);
+    EXPECT_GE(st.dropParticles.back(), 20u);
+}
+
+
 TEST(JetBreakup, pinchedJetIsOneDropAndStrayParticlesAreNotCounted)
 {
     // Cut once (slices 20 to 22 empty): one finite piece, whatever side of

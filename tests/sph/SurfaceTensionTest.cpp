@@ -91,6 +91,17 @@ scalar momentumImbalance(const std::vector<Vector3>& acc)
 
 const sph::Kernel wendland(std::in_place_type<sph::WendlandC2>, 1.3*l0);
 
+//- A block of 8^3 lattice particles, index (i*8 + j)*8 + k.
+std::vector<Vector3> latticeBlock8()
+{
+    std::vector<Vector3> x;
+    for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j)
+            for (int k = 0; k < 8; ++k)
+                x.push_back(l0*Vector3(i + 0.5, j + 0.5, k + 0.5));
+    return x;
+}
+
 } // namespace
 
 
@@ -191,12 +202,7 @@ TEST(SurfaceTension, refusesAKernelThatDoesNotReachTwoSpacings)
 
 TEST(SurfaceTension, cancelsInsideAndPullsInwardAtTheSurface)
 {
-    // A block of 8^3 lattice particles.
-    std::vector<Vector3> x;
-    for (int i = 0; i < 8; ++i)
-        for (int j = 0; j < 8; ++j)
-            for (int k = 0; k < 8; ++k)
-                x.push_back(l0*Vector3(i + 0.5, j + 0.5, k + 0.5));
+    const std::vector<Vector3> x = latticeBlock8();
     sph::ExplicitForces forces(Vector3::Zero(), 0, l0*l0*l0, wendland, l0, nullptr);
     forces.setSurfaceTension(tension(), rho0, l0, wendland);
     const std::vector<Vector3> acc = accelerations(forces, wendland, x);
@@ -214,11 +220,7 @@ TEST(SurfaceTension, cancelsInsideAndPullsInwardAtTheSurface)
 
 TEST(SurfaceTension, surfaceAttractionWeighsTheSurfaceLayerOnly)
 {
-    std::vector<Vector3> x;
-    for (int i = 0; i < 8; ++i)
-        for (int j = 0; j < 8; ++j)
-            for (int k = 0; k < 8; ++k)
-                x.push_back(l0*Vector3(i + 0.5, j + 0.5, k + 0.5));
+    const std::vector<Vector3> x = latticeBlock8();
     const auto index = [](int i, int j, int k) { return std::size_t((i*8 + j)*8 + k); };
     sph::ExplicitForces forces(Vector3::Zero(), 0, l0*l0*l0, wendland, l0, nullptr);
     sph::SurfaceTensionSettings s = tension();

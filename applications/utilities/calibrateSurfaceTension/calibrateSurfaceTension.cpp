@@ -106,7 +106,10 @@ void writeCalibration
        << r.nu << ", sigma = " << r.sigma << ";\n"
        << "// period " << r.oscillation.period << " s against Rayleigh's " << r.rayleighPeriod
        << " s (" << (r.periodError() >= 0 ? "+" : "") << formatFixed(100*r.periodError(), 2)
-       << " %) after " << tries << " tries.\n"
+       << " %) after " << tries << " tries, surfaceTensionModel "
+       << (sph::SurfaceTensionSettings::readModel(d.transportProperties)
+           == sph::SurfaceTensionSettings::Model::attraction ? "attraction" : "surfaceAttraction")
+       << ".\n"
        << "// c = C_A l0^2; continuum estimate 120/(31 pi) = "
        << formatFixed(sph::SurfaceTensionSettings::continuumCoefficient(), 4)
        << " (SurfaceTension_Kanaya.hpp).\n\n";
@@ -223,14 +226,14 @@ int main(int argc, char* argv[])
         "Calibrate the surface-tension coefficient on a free droplet's l = 2 oscillation:"
         " constant/surfaceTensionCalibration");
     app.options().add_options()
-        ("radius", po::value<double>()->default_value(7)->value_name("R"),
+        ("radius", po::value<double>()->default_value(10.5)->value_name("R"),
             "nominal droplet radius in particle spacings")
         ("particleSpacing", po::value<double>()->value_name("L0"),
             "particle spacing [m] (default: constant/sphProperties)")
         ("elongation", po::value<double>()->default_value(0.1)->value_name("EPS"),
             "initial l = 2 deformation: radii R(1 + EPS), R/sqrt(1 + EPS)")
-        ("start", po::value<std::string>()->default_value("shape")->value_name("HOW"),
-            "shape: the stretched ellipsoid at rest; velocity: the ball with the l = 2 flow")
+        ("start", po::value<std::string>()->default_value("velocity")->value_name("HOW"),
+            "velocity: the ball with the l = 2 flow; shape: the stretched ellipsoid at rest (its stair-step surface first relaxes, damping the first swing)")
         ("periods", po::value<double>()->default_value(3)->value_name("N"),
             "run length in Rayleigh periods")
         ("coefficient", po::value<double>()->value_name("C"),

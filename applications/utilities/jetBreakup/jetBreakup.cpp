@@ -13,7 +13,7 @@ Description
 
     Writes, with t0 the first selected time,
         postProcessing/jetBreakup/<t0>/jetBreakup.dat
-            Time drops dropsOverPrediction neckMin neckMax amplitude
+            Time drops dropsOverPrediction neckMin neckMax amplitude satellites
         postProcessing/jetBreakup/<t0>/growthRate.dat
             Time theory fit: the amplitude lines of Rayleigh's rate and of
             the fitted one, for the plot
@@ -21,7 +21,8 @@ Description
     against theory with their errors.
 
     -check: exit status 1 unless, at the last selected time, the jet has
-    broken up and the drop count is within 25 % of L/lambda_opt.
+    broken up and the count of main drops (satellites left out) is within
+    25 % of L/lambda_opt.
 
 Usage
     \verbatim
@@ -86,7 +87,7 @@ void run(sph::Application& app)
     const sph::Dictionary sphProperties =
         sph::Dictionary::fromFile(caseDir/"constant"/"sphProperties");
 
-    std::vector<double> t, drops, ratio, neckMin, neckMax, amplitude;
+    std::vector<double> t, drops, satellites, ratio, neckMin, neckMax, amplitude;
     std::unique_ptr<sph::JetBreakupAnalyser> jet;
     double R = 0, prediction = 0;
     std::size_t breakup = times.size();       // first time without the unbroken jet
@@ -111,13 +112,15 @@ void run(sph::Application& app)
         }
         if (!st.intact && breakup == times.size()) breakup = i;
         t.push_back(times[i].value);
-        drops.push_back(double(st.drops));
-        ratio.push_back(double(st.drops)/prediction);
+        drops.push_back(double(st.mainDrops()));
+        satellites.push_back(double(st.satellites));
+        ratio.push_back(double(st.mainDrops())/prediction);
         neckMin.push_back(st.neckMin);
         neckMax.push_back(st.neckMax);
         amplitude.push_back(st.amplitude);
         lastDrops = st.dropParticles;
-        std::cout << "Time = " << times[i].name << "    drops " << st.drops
+        std::cout << "Time = " << times[i].name << "    drops " << st.mainDrops()
+                  << (st.satellites ? " + " + std::to_string(st.satellites) + " satellites" : "")
                   << (st.intact ? " (jet unbroken)" : "") << ", neck "
                   << sph::formatFixed(st.neckMin/c.l0, 2) << " - "
                   << sph::formatFixed(st.neckMax/c.l0, 2) << " l0, amplitude "
@@ -158,18 +161,20 @@ void run(sph::Application& app)
     }
 
     sph::PostProcessingFile dat(caseDir, "jetBreakup", times.front().name, "jetBreakup.dat",
-        {"Time", "drops", "dropsOverPrediction", "neckMin", "neckMax", "amplitude"});
+        {"Time", "drops", "dropsOverPrediction", "neckMin", "neckMax", "amplitude", "satellites"});
     dat.comment(setup.str());
     dat.comment(theory.str());
     dat.comment(measured.str());
-    dat.comment("drops: finite structures of >= " + std::to_string(s.minDropParticles)
+    dat.comment("drops: the main drops, finite structures of >= " + std::to_string(s.minDropParticles)
                 + " particles (linking length " + sph::formatFixed(s.linkingLength, 2)
-                + " l0, across the periodic ends); dropsOverPrediction = drops/(L/lambda_opt)");
+                + " l0, across the periodic ends) and of at least a quarter of one fastest-mode"
+                  " wavelength's particles; satellites: the smaller ones;"
+                  " dropsOverPrediction = drops/(L/lambda_opt)");
     dat.comment("neckMin, neckMax: smallest and largest radius of the profile [m];"
                 " amplitude: relative, of the mode of " + std::to_string(s.waves) + " waves");
     for (std::size_t i = 0; i < t.size(); ++i)
     {
-        dat.row({t[i], drops[i], ratio[i], neckMin[i], neckMax[i], amplitude[i]});
+        dat.row({t[i], drops[i], ratio[i], neckMin[i], neckMax[i], amplitude[i], satellites[i]});
     }
     dat.close();
 
@@ -214,7 +219,8 @@ void run(sph::Application& app)
     {
         std::cout << "The jet has not broken up by t = " << t.back() << " s\n";
     }
-    std::cout << "Drops at t = " << t.back() << " s: " << drops.back() << " against L/lambda_opt = "
+    std::cout << "Main drops at t = " << t.back() << " s: " << drops.back()
+              << " (and " << satellites.back() << " satellites) against L/lambda_opt = "
               << sph::formatFixed(prediction, 3) << " (ratio " << sph::formatFixed(ratio.back(), 3)
               << ")";
     if (!lastDrops.empty())
@@ -227,12 +233,12 @@ void run(sph::Application& app)
     if (app.found("check"))
     {
         const bool countOk = std::abs(ratio.back() - 1) <= 0.25;
-        std::cout << "check: jet broken up " << (broken ? "yes" : "no") << ", drop count within 25 %"
+        std::cout << "check: jet broken up " << (broken ? "yes" : "no") << ", main drop count within 25 %"
                   " of L/lambda_opt " << (countOk ? "yes" : "no") << "\n";
         if (!broken || !countOk)
         {
             throw sph::Error("jetBreakup -check failed: " + std::string(broken ? "" : "no break-up; ")
-                             + sph::formatFixed(drops.back(), 0) + " drops against "
+                             + sph::formatFixed(drops.back(), 0) + " main drops against "
                              + sph::formatFixed(prediction, 3) + " predicted");
         }
     }

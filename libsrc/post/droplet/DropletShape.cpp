@@ -82,20 +82,26 @@ void fitDampedCosine(const std::vector<scalar>& t, const std::vector<scalar>& s,
     while (first < t.size() && t[first] < o.extremumTimes.front()) ++first;
     if (t.size() - first < 8) return;
 
-    const scalar omega0 = 2*pi/o.period;
-    scalar omegaLo = 0.5*omega0, omegaHi = 2*omega0;
-    scalar rateLo = 0, rateHi = omega0;
-    scalar bestOmega = omega0, bestRate = 0;
+    // omega from one period in the window to a quarter of the sampling
+    // rate, the rate up to an e-fold every tenth of the window: a coarse
+    // grid fine enough not to miss the global minimum (a quarter of the
+    // window's frequency resolution), then zooms around the best point.
+    const scalar window = t.back() - t[first];
+    const scalar dt = window/scalar(t.size() - 1 - first);
+    scalar omegaLo = 2*pi/window, omegaHi = 0.5*pi/dt;
+    scalar rateLo = 0, rateHi = 10/window;
+    int nOmega = std::max(40, int(std::ceil((omegaHi - omegaLo)/(0.25*2*pi/window))));
+    int nRate = 20;
+    scalar bestOmega = 2*pi/o.period, bestRate = 0;
     scalar best = std::numeric_limits<scalar>::max();
-    const int n = 40;
     for (int round = 0; round < 6; ++round)
     {
-        for (int i = 0; i <= n; ++i)
+        for (int i = 0; i <= nOmega; ++i)
         {
-            const scalar omega = omegaLo + (omegaHi - omegaLo)*i/n;
-            for (int j = 0; j <= n; ++j)
+            const scalar omega = omegaLo + (omegaHi - omegaLo)*i/nOmega;
+            for (int j = 0; j <= nRate; ++j)
             {
-                const scalar rate = rateLo + (rateHi - rateLo)*j/n;
+                const scalar rate = rateLo + (rateHi - rateLo)*j/nRate;
                 const scalar r = fitResidual(t, s, first, omega, rate);
                 if (r < best)
                 {
@@ -106,11 +112,12 @@ void fitDampedCosine(const std::vector<scalar>& t, const std::vector<scalar>& s,
             }
         }
         // Zoom in on the best point, four grid cells wide.
-        const scalar dOmega = 2*(omegaHi - omegaLo)/n, dRate = 2*(rateHi - rateLo)/n;
-        omegaLo = bestOmega - dOmega;
+        const scalar dOmega = 2*(omegaHi - omegaLo)/nOmega, dRate = 2*(rateHi - rateLo)/nRate;
+        omegaLo = std::max(bestOmega - dOmega, scalar(0));
         omegaHi = bestOmega + dOmega;
         rateLo = std::max(bestRate - dRate, scalar(0));
         rateHi = bestRate + dRate;
+        nOmega = nRate = 40;
     }
     o.period = 2*pi/bestOmega;
     o.dampingRate = bestRate;

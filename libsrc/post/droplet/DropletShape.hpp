@@ -29,8 +29,9 @@ Description
     (the first half swing carries the start-up transient of the particle
     surface). Each sample counts, not only the extrema, so the period is
     much less sensitive to the jitter of a small droplet's particles.
-    omega and rate are searched on successively finer grids around the
-    extrema's estimate (omega in [0.5, 2] times it); a, b and B are linear.
+    omega (from one period in the fitted window to a quarter of the
+    sampling rate) and rate are searched on a grid fine enough for the
+    global minimum, then on finer ones around it; a, b and B are linear.
 
     Theory (METHOD.md section 6): Rayleigh, omega^2 = l (l - 1)(l + 2)
     gamma/(rho R^3), 8 gamma/(rho R^3) for l = 2; Lamb's viscous decay of

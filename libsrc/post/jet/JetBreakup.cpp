@@ -196,6 +196,10 @@ const JetState& JetBreakupAnalyser::analyse(const std::vector<Vector3>& points)
         }
     }
     std::sort(st.dropParticles.rbegin(), st.dropParticles.rend());
+    const scalar waveParticles =
+        scalar(n)*(2*pi*st.meanRadius/rayleighFastestKR)/L;
+    st.satellites = std::size_t(std::count_if(st.dropParticles.begin(), st.dropParticles.end(),
+        [&](std::size_t m) { return scalar(m) < 0.25*waveParticles; }));
     return st;
 }
 

@@ -34,7 +34,9 @@ Description
     since no link can then cross that gap. (One whose two ends have just
     separated but still overlap along the axis counts as unbroken until
     they are b apart.) The jet has broken up when no unbroken structure is
-    left.
+    left. A drop of fewer than a quarter of the particles of one
+    fastest-mode wavelength (N lambda_opt/L) is a satellite; the others
+    are the main drops, the ones the fastest mode predicts.
 
     Theory (Rayleigh 1879, inviscid): a mode of wave number k on a jet of
     radius R grows at omega with
@@ -117,6 +119,8 @@ struct JetState
     scalar amplitude = 0;               // relative, of the mode followed
     std::size_t structures = 0;         // with >= minDropParticles
     std::size_t drops = 0;              // finite structures among them
+    std::size_t satellites = 0;         // drops below a quarter of a wavelength's particles
+    std::size_t mainDrops() const { return drops - satellites; }
     bool intact = false;                // a structure still spans the period
     std::vector<std::size_t> dropParticles;     // per drop, largest first
 };

@@ -87,11 +87,11 @@ Description
     flat surface pull fully. Solid particles keep the wetting factor. The
     attraction then acts in the surface layer only: the interior carries
     no cohesive pressure of order gamma/l0 and the particle arrangement no
-    shear stiffness from it, so the droplet rings at the capillary
-    frequency instead of the elastic one above, and one coefficient
-    serves every radius and spacing (tutorials/oscillatingDroplet). The
-    pair weight stays symmetric: momentum is conserved as before. The
-    weights are computed at every step, one more neighbour loop.
+    shear stiffness from it, so a droplet rings at the capillary
+    frequency instead of the elastic one above and a liquid jet breaks up
+    (the measured periods and drops: docs/surfaceTension.md). The pair
+    weight stays symmetric: momentum is conserved as before. The weights
+    are computed at every step, one more neighbour loop.
 
     Time step: sqrt(rho0 l0^3/(2 pi gamma)) (Brackbill et al. 1992),
     times capillaryTimeStepFactor (SphSolver::wantedDeltaT).
