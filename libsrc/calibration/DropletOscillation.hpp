@@ -15,20 +15,23 @@ Description
     ball of the same volume as the particles, (3 N l0^3/(4 pi))^(1/3),
     not the nominal radius: the lattice clips the ball.
 
-    Start (DropletSettings::start). `shape`, the default: the stretched
-    ellipsoid at rest, as above. `velocity`: the ball (radius R0) at rest
+    Start (DropletSettings::start). `shape`: the stretched ellipsoid at
+    rest, as above. `velocity`, the default: the ball (radius R0) at rest
     shape with the l = 2 potential flow of particleSetup's
     axisymmetricStrain velocity about x (InitialVelocity.hpp), strain rate
     eps omega_Rayleigh, so that the linear oscillation reaches the same
     amplitude eps; the particle arrangement then starts unstrained in the
     equilibrium shape, so that D swings about the ball's own D rather than
-    about a set-up shape that the particle lattice remembers.
+    about a set-up shape that the particle lattice remembers (stretched,
+    the lattice's stair-step surface first relaxes and damps the first
+    swing to a quarter, and the period scatters more).
     The minimum swing for an extremum is a tenth of the reference
     amplitude (3/5) R^2 eps in both cases.
 
     The run lasts `periods` Rayleigh periods; D is sampled
     samplesPerPeriod times per period, and analyseOscillation gives the
-    period (from the extrema) and the amplitude decay rate, compared with
+    period and the amplitude decay rate (the damped cosine fitted from the
+    first extremum on, DropletShape.hpp), compared with
     Rayleigh's 2 pi/omega, omega^2 = 8 gamma/(rho0 R^3), and Lamb's
     5 nu/R^2.
 

@@ -3,15 +3,18 @@
 # and spacings takes droplets of 16,000 particles: tests/benchmarks/
 # surfaceTensionCalibration, not ctest.
 
-# The calibration droplet started the other way (the round ball with the
-# l = 2 flow instead of the stretched one at rest) rings at Rayleigh's
-# period within 5 % with the coefficient calibrated on the stretched start.
-add_test(NAME Validation.oscillatingDropletRingsAtRayleighsPeriodFromARoundStart
+# The calibration droplet (R = 10.5 l0, round start with the l = 2 flow)
+# rings at Rayleigh's period within 5 % with the shipped coefficient: a
+# change of the model, the corrector or the analysis that moves it fails
+# here. The run is deterministic for a build; the
+# period of runs that differ in round-off scatters by about 5 %
+# (docs/surfaceTension.md). Passive waiting: ctest runs two tests at once.
+add_test(NAME Validation.oscillatingDropletRingsAtRayleighsPeriod
     COMMAND $<TARGET_FILE:calibrateSurfaceTension>
         -case ${PROJECT_SOURCE_DIR}/tutorials/oscillatingDroplet
-        -measure -start velocity -check 0.05)
-set_tests_properties(Validation.oscillatingDropletRingsAtRayleighsPeriodFromARoundStart
-    PROPERTIES TIMEOUT 900)
+        -measure -check 0.05)
+set_tests_properties(Validation.oscillatingDropletRingsAtRayleighsPeriod
+    PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # The jet breaks up into the fastest-growing mode's drops (runJetBreakup:
 # tutorials/liquidJet as shipped, Allrun -check).

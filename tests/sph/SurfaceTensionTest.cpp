@@ -245,6 +245,22 @@ TEST(SurfaceTension, surfaceAttractionWeighsTheSurfaceLayerOnly)
         EXPECT_LE(wi, 1);
     }
 
+    // At h = l0 (the tutorials' setting) the support ends at 2 l0, where
+    // the kernel vanishes: the second layer of a face sees a full
+    // neighbourhood and does not pull; only the face does.
+    {
+        const sph::Kernel narrow(std::in_place_type<sph::WendlandC2>, l0);
+        sph::ExplicitForces f1(Vector3::Zero(), 0, l0*l0*l0, narrow, l0, nullptr);
+        f1.setSurfaceTension(s, rho0, l0, narrow);
+        sph::NeighbourList l1(0.1);
+        l1.build(x.data(), x.size(), targets.data(), targets.size(), sph::kernelSupport(narrow));
+        std::vector<scalar> w1(x.size(), -1);
+        f1.surfaceWeights(narrow, l1, x.size(), x.data(), w1.data());
+        EXPECT_EQ(w1[index(0, 3, 4)], 1);
+        EXPECT_LT(w1[index(1, 3, 4)], 1e-12);
+        EXPECT_LT(w1[index(3, 4, 3)], 1e-12);
+    }
+
     forces.setAttractionWeights(w.data());
     const std::vector<Vector3> u(x.size(), Vector3::Zero());
     std::vector<Vector3> acc(x.size());
@@ -381,8 +397,8 @@ TEST(SurfaceTension, cubeOfLiquidPullsItselfIntoASphereAtConstantVolume)
 
 TEST(SurfaceTension, cubePullsItselfIntoASphereUnderSurfaceAttraction)
 {
-    // The coefficient of tutorials/oscillatingDroplet, calibrated for it.
-    cubePullsItselfIntoASphere("surfaceAttraction", 1.53);
+    // About the coefficient calibrated in tutorials/oscillatingDroplet.
+    cubePullsItselfIntoASphere("surfaceAttraction", 1.55);
 }
 
 

@@ -20,9 +20,10 @@ Description
     then exits with status 1 when |period error| > TOL. This is how the
     calibration is checked at other radii and spacings.
 
-    -start velocity starts the droplet as a ball with the l = 2 potential
-    flow (strain rate eps omega_Rayleigh) instead of the stretched
-    ellipsoid at rest (DropletOscillation.hpp).
+    The droplet starts as a ball with the l = 2 potential flow (strain
+    rate eps omega_Rayleigh); -start shape starts it as the stretched
+    ellipsoid at rest instead, whose stair-step surface first relaxes and
+    damps the first swing (DropletOscillation.hpp).
 
     The droplet is not a case of its own: it is set up in memory (the
     ellipsoid region of particleSetup), so the case's 0/ and time folders
@@ -30,8 +31,8 @@ Description
 
 Usage
     \verbatim
-    calibrateSurfaceTension [-case DIR] [-radius 7] [-particleSpacing L0]
-        [-elongation 0.1] [-start shape|velocity] [-periods 3] [-coefficient C0] [-tolerance 0.005]
+    calibrateSurfaceTension [-case DIR] [-radius 10.5] [-particleSpacing L0]
+        [-elongation 0.1] [-start velocity|shape] [-periods 3] [-coefficient C0] [-tolerance 0.005]
         [-maxIterations 8] [-measure [-check TOL]]
     \endverbatim
     Reads system/sphSchemes, system/sphSolution, constant/transportProperties

@@ -119,6 +119,8 @@ void fitDampedCosine(const std::vector<scalar>& t, const std::vector<scalar>& s,
         rateHi = bestRate + dRate;
         nOmega = nRate = 40;
     }
+    // No finite residual (a signal with NaN): the extrema's estimate stays.
+    if (!(best < std::numeric_limits<scalar>::max())) return;
     o.period = 2*pi/bestOmega;
     o.dampingRate = bestRate;
     o.fitted = true;
@@ -203,8 +205,6 @@ Oscillation analyseOscillation(const std::vector<scalar>& t, const std::vector<s
     if (o.valid()) fitDampedCosine(t, s, o);
     return o;
 }
-
-
 
 
 scalar rayleighPeriod(scalar gamma, scalar rho, scalar R, int l)

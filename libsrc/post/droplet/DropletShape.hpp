@@ -90,7 +90,8 @@ struct Oscillation
     scalar firstAmplitude = 0;
     std::vector<scalar> extremumTimes;
 
-    //- The damped-cosine fit: its first time and rms residual (units of s).
+    //- The damped-cosine fit: its first time and rms residual (in the
+    //  units of the signal).
     bool fitted = false;
     scalar fitFrom = 0;
     scalar rmsResidual = 0;

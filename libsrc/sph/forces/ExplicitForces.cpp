@@ -229,8 +229,8 @@ void ExplicitForces::setSurfaceTension
     if (s.model == SurfaceTensionSettings::Model::surfaceAttraction)
     {
         surfaceTensionWetting_.emplace(s, rho0, l0);
-        surfaceGradient_ = surfaceWeightScale*flatSurfaceGradient(kernel, l0);
-        volume_ = l0*l0*l0;
+        // |sum_b gradW_ab| at weight 1 (the colour gradient over V).
+        surfaceGradient_ = surfaceWeightScale*flatSurfaceGradient(kernel, l0)/(l0*l0*l0);
     }
     else if (s.wetting < 1)
     {
@@ -274,7 +274,7 @@ void ExplicitForces::surfaceWeights
     scalar* w
 ) const
 {
-    const scalar scale = volume_/surfaceGradient_;
+    const scalar scale = 1/surfaceGradient_;
     std::visit([&](const auto& k)
     {
         const scalar support2 = k.support()*k.support();

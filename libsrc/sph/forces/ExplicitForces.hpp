@@ -77,7 +77,8 @@ public:
 
     //- surfaceAttraction needs the surface weights of the targets (from
     //  surfaceWeights, before each accelerations()) in the attraction
-    //  weights' array, the solids' and ghosts' as for partial wetting.
+    //  weights' array; the solids keep theirs (the wetting factor) and the
+    //  ghosts' must be refreshed from their sources after every call.
     bool needsSurfaceWeights() const { return surfaceGradient_ > 0; }
     void surfaceWeights(const Kernel& kernel, const NeighbourList& lists,
                         std::size_t nTargets, const Vector3* x, scalar* w) const;
@@ -110,8 +111,7 @@ private:
     std::optional<Viscosity_Morris1997Walls> viscosityWalls_;
     std::optional<SurfaceTension_Kanaya> surfaceTension_;
     std::optional<SurfaceTension_KanayaWetting> surfaceTensionWetting_;
-    scalar surfaceGradient_ = 0;    // |g| of surface weight 1; 0: no surface weights
-    scalar volume_ = 0;             // l0^3, of the colour gradient
+    scalar surfaceGradient_ = 0;    // |sum_b gradW_ab| of weight 1; 0: no surface weights
 
     //- fn(terms...) with exactly the enabled terms.
     template<class Fn>

@@ -55,8 +55,9 @@ Description
     liquid. With h = l0 (support 2 l0, the attraction's own range) the
     sharper kernel sees the pairs: the block becomes a ball (test
     SurfaceTension.cubeOfLiquidPullsItselfIntoASphereAtConstantVolume).
-    Known limitation, measured on the oscillating droplet
-    (tutorials/oscillatingDroplet/README.md): at h = l0 the particle
+    Known limitation of this model (every pair pulls), measured on the
+    oscillating droplet (tutorials/oscillatingDroplet/README.md, history;
+    surfaceAttraction below removes it): at h = l0 the particle
     arrangement resists small deformations like a solid (the inner branch
     Omega = q is a zero-length spring to each near neighbour), so a droplet
     of 7 l0 stretched by 10 or 30 % keeps its shape instead of oscillating,
@@ -83,15 +84,22 @@ Description
     particle is: g = sum_b V gradW_ab is the gradient of the colour
     sum_b V W_ab, which vanishes inside the liquid, and g_flat is its value
     on the flat face of a cubic lattice (ExplicitForces::
-    flatSurfaceGradient), beta = 1/2 so that the outer two layers of a
-    flat surface pull fully. Solid particles keep the wetting factor. The
-    attraction then acts in the surface layer only: the interior carries
-    no cohesive pressure of order gamma/l0 and the particle arrangement no
-    shear stiffness from it, so a droplet rings at the capillary
-    frequency instead of the elastic one above and a liquid jet breaks up
-    (the measured periods and drops: docs/surfaceTension.md). The pair
-    weight stays symmetric: momentum is conserved as before. The weights
-    are computed at every step, one more neighbour loop.
+    flatSurfaceGradient); beta = 1/2 gives the full pull to a face
+    particle wherever the lattice is roughened or bent. At hRatio 1
+    (support 2 l0) only the outermost layer has g != 0 on a flat face; at
+    1.3 the next layer gets a part. Solid particles count as liquid in g
+    (a liquid particle at a wall is not a surface) and keep the wetting
+    factor as their weight, so a wall pulls where the liquid has a free
+    surface next to it: the contact line. The Young-Dupre estimate above
+    assumes that every pair pulls and does not hold for surface weights;
+    wetting under surfaceAttraction is not calibrated.
+    The attraction then acts in the surface layer only: the interior
+    carries no cohesive pressure of order gamma/l0 and the particle
+    arrangement no shear stiffness from it, so a droplet rings at the
+    capillary frequency instead of the elastic one above and a liquid jet
+    breaks up (docs/surfaceTension.md). The pair weight stays symmetric:
+    momentum is conserved as before. The weights are computed at every
+    step, one more neighbour loop.
 
     Time step: sqrt(rho0 l0^3/(2 pi gamma)) (Brackbill et al. 1992),
     times capillaryTimeStepFactor (SphSolver::wantedDeltaT).
@@ -148,9 +156,10 @@ protected:
 };
 
 
-//- SurfaceTension_Kanaya with partial wetting: pair weight w_a w_b from
-//  per-point weights (real particles, then the periodic ghosts) that the
-//  solver sets at every neighbour-list build (setWeights).
+//- SurfaceTension_Kanaya with per-point weights, pair weight w_a w_b
+//  (real particles, then the periodic ghosts; setWeights): partial wetting,
+//  set at every neighbour-list build, and surfaceAttraction's surface
+//  weights, set at every step.
 class SurfaceTension_KanayaWetting
 :
     public SurfaceTension_Kanaya
