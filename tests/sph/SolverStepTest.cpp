@@ -324,9 +324,10 @@ namespace
 
 //- A fluid block resting on a floor of the given number of layers: the
 //  warning the solver prints at its first neighbour search.
-std::string wallWarningWithFloorLayers(int layers)
+std::string wallWarningWithFloorLayers(int layers, double hRatio = 1.3)
 {
     test::SolverDicts d;
+    d.hRatio = hRatio;
     ParticleCloud cloud;
     test::fillBox(cloud, Vector3(-4*d.l0, -4*d.l0, -layers*d.l0), Vector3(10*d.l0, 10*d.l0, 0),
                   d.l0, d.rho0, ParticleKind::solid);
@@ -352,6 +353,10 @@ TEST(SolverStep, warnsAboutAWallThinnerThanTheKernelSupport)
     EXPECT_NE(one.find("36 fluid particle(s)"), std::string::npos) << one;
     EXPECT_EQ(wallWarningWithFloorLayers(2), "");
     EXPECT_EQ(wallWarningWithFloorLayers(3), "");
+    // At h = l0 the support (2 l0) ends exactly on the second layer below.
+    EXPECT_NE(wallWarningWithFloorLayers(1, 1.0).find("thinner"), std::string::npos);
+    EXPECT_EQ(wallWarningWithFloorLayers(2, 1.0), "");
+    EXPECT_EQ(wallWarningWithFloorLayers(3, 1.0), "");
 }
 
 

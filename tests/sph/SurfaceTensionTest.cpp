@@ -430,11 +430,14 @@ Footprint footprint(const sph::ParticleCloud& cloud)
     return f;
 }
 
-Footprint dropOnWall(scalar wetting)
+Footprint dropOnWall(scalar wetting, const std::string& model = "attraction",
+                     scalar coefficient = 1.232)
 {
     sph::test::SolverDicts d = zeroGravityWater(1e-4);
     d.wettingFactor = wetting;
     d.hRatio = 1;
+    d.surfaceTensionModel = model;
+    d.surfaceTensionCoefficient = coefficient;
     sph::ParticleCloud cloud;
     // A wall 3 layers thick (the kernel support) under a hemisphere of
     // radius 5 l0 resting on it.
@@ -471,6 +474,25 @@ TEST(SurfaceTension, dropSpreadsOnAWettingWallAndLetsGoOfANonWettingOne)
     const Footprint wet = dropOnWall(1);
     const Footprint dry = dropOnWall(0);
     EXPECT_LT(wet.height/wet.radius, 0.9) << "height " << wet.height/l0 << " l0, radius "
+                                          << wet.radius/l0 << " l0";
+    EXPECT_GT(wet.radius, 5.5*l0);
+    EXPECT_LT(dry.radius, 2.5*l0) << "height " << dry.height/l0 << " l0, radius "
+                                  << dry.radius/l0 << " l0";
+}
+
+
+TEST(SurfaceTension, dropSpreadsOnAWettingWallUnderSurfaceAttraction)
+{
+    // The same drop under the tutorials' model: the wall keeps its wetting
+    // factor as its weight, the liquid's surface layer its surface weight.
+    // Measured with complete wetting: height/radius 0.91, 0.75, 0.67 after
+    // 2, 6, 20 ms (the footprint 5.4, 5.9, 6.3 l0), then no further: a cap
+    // of about 68 degrees, not the film of cos theta = 1; the contact line
+    // stops on the wall lattice. At wetting 0.5 it stays at 0.93; at 0 the
+    // drop lets go of the wall.
+    const Footprint wet = dropOnWall(1, "surfaceAttraction", 1.545);
+    const Footprint dry = dropOnWall(0, "surfaceAttraction", 1.545);
+    EXPECT_LT(wet.height/wet.radius, 0.8) << "height " << wet.height/l0 << " l0, radius "
                                           << wet.radius/l0 << " l0";
     EXPECT_GT(wet.radius, 5.5*l0);
     EXPECT_LT(dry.radius, 2.5*l0) << "height " << dry.height/l0 << " l0, radius "

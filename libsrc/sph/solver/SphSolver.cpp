@@ -260,9 +260,11 @@ void SphSolver::checkWallThickness() const
     // A fluid particle at a wall needs wall particles as deep into the wall
     // as its support reaches, or the wall's back side leaves a density
     // deficit that lets the fluid in. Along the wall normal seen from a
-    // (the mean direction to its solid neighbours), the deepest solid
-    // neighbour of a full wall lies less than one spacing short of the
-    // support radius; deeper than that the next layer is outside anyway.
+    // (the mean direction to its solid neighbours within the support), the
+    // deepest listed solid neighbour of a full wall lies less than one
+    // spacing short of the support radius; deeper than that the next layer
+    // is outside anyway. The depth looks into the skin too: at h = l0 the
+    // second layer lies exactly on the support radius.
     const std::size_t n = cloud_.size();
     const std::vector<std::uint32_t>& sources = halo_.sources();
     const scalar support2 = support_*support_;
@@ -290,10 +292,9 @@ void SphSolver::checkWallThickness() const
         for (const std::uint32_t* b = fluidLists_.begin(t); b != fluidLists_.end(t); ++b)
         {
             const std::uint32_t j = *b < n ? *b : sources[*b - n];
-            const Vector3 d = x_[*b] - x_[a];
-            if (cloud_.kind[j] == ParticleKind::solid && d.squaredNorm() < support2)
+            if (cloud_.kind[j] == ParticleKind::solid)
             {
-                depth = std::max(depth, d.dot(normal));
+                depth = std::max(depth, (x_[*b] - x_[a]).dot(normal));
             }
         }
         if (depth + 0.95*l0_ < support_)
