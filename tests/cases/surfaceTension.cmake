@@ -23,3 +23,11 @@ add_test(NAME Validation.liquidJetBreaksIntoTheFastestModesDrops
         ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:particleSetup>
         ${CMAKE_CURRENT_BINARY_DIR}/validation/surfaceTension)
 set_tests_properties(Validation.liquidJetBreaksIntoTheFastestModesDrops PROPERTIES TIMEOUT 1800)
+
+# -start shape reaches the droplet set-up (the stretched ellipsoid at rest).
+add_test(NAME SurfaceTension.calibrateSurfaceTensionStartsFromTheShapeAsked
+    COMMAND $<TARGET_FILE:calibrateSurfaceTension>
+        -case ${PROJECT_SOURCE_DIR}/tutorials/oscillatingDroplet
+        -measure -start shape -radius 4 -periods 1.5)
+set_tests_properties(SurfaceTension.calibrateSurfaceTensionStartsFromTheShapeAsked PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\(start: shape\\)" TIMEOUT 120)

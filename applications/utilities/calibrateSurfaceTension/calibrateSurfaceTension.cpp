@@ -145,7 +145,8 @@ void run(sph::Application& app)
     d.periods = app.args()["periods"].as<double>();
     const std::string start = app.args()["start"].as<std::string>();
     if (start == "velocity") d.start = sph::DropletSettings::Start::velocity;
-    else if (start != "shape") throw sph::Error("-start: shape or velocity, not '" + start + "'");
+    else if (start == "shape") d.start = sph::DropletSettings::Start::shape;
+    else throw sph::Error("-start: shape or velocity, not '" + start + "'");
     if (!(d.radius >= 3)) throw sph::Error("-radius: at least 3 particle spacings");
     if (!(d.elongation > 0 && d.elongation < 0.5)) throw sph::Error("-elongation: in (0, 0.5)");
     if (!(d.periods >= 1.5)) throw sph::Error("-periods: at least 1.5 (three extrema)");
@@ -162,7 +163,9 @@ void run(sph::Application& app)
     if (!(c0 > 0)) throw sph::Error("the coefficient must be > 0");
 
     std::cout << "Droplet: nominal radius " << d.radius << " l0, l0 = " << d.l0
-              << " m, elongation " << d.elongation << " (start: " << start << "), " << d.periods
+              << " m, elongation " << d.elongation << " (start: "
+              << (d.start == sph::DropletSettings::Start::shape ? "shape" : "velocity") << "), "
+              << d.periods
               << " Rayleigh periods, zero gravity\n\n";
 
     if (app.found("measure"))
