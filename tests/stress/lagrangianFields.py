@@ -75,19 +75,19 @@ def fluid_indices(time_dir):
     return [i for i, k in enumerate(read(time_dir, "kind")) if k.strip() == "0"]
 
 
-def min_distance(points, cell):
-    """Smallest distance between two of points (a hashed grid, O(N))."""
+def nearest_distances(points, cell):
+    """Each point's distance to its nearest other point closer than cell
+    (inf where there is none; a hashed grid of that cell size, O(N))."""
     grid = {}
     for i, p in enumerate(points):
         grid.setdefault(tuple(math.floor(c / cell) for c in p), []).append(i)
-    best = math.inf
+    best = [math.inf] * len(points)
     for key, members in grid.items():
         for di in (-1, 0, 1):
             for dj in (-1, 0, 1):
                 for dk in (-1, 0, 1):
-                    other = grid.get((key[0] + di, key[1] + dj, key[2] + dk), ())
-                    for i in members:
-                        for j in other:
-                            if j > i:
-                                best = min(best, math.dist(points[i], points[j]))
+                    for j in grid.get((key[0] + di, key[1] + dj, key[2] + dk), ()):
+                        for i in members:
+                            if i != j:
+                                best[i] = min(best[i], math.dist(points[i], points[j]))
     return best
