@@ -25,9 +25,12 @@ add_test(NAME Validation.liquidJetBreaksIntoTheFastestModesDrops
 set_tests_properties(Validation.liquidJetBreaksIntoTheFastestModesDrops PROPERTIES TIMEOUT 1800)
 
 # -start shape reaches the droplet set-up (the stretched ellipsoid at rest).
+# One thread: 268 particles need no second, and two threads that spin at
+# barriers next to the jet's two took over 120 s instead of 1 s.
 add_test(NAME SurfaceTension.calibrateSurfaceTensionStartsFromTheShapeAsked
     COMMAND $<TARGET_FILE:calibrateSurfaceTension>
         -case ${PROJECT_SOURCE_DIR}/tutorials/oscillatingDroplet
         -measure -start shape -radius 4 -periods 1.5)
 set_tests_properties(SurfaceTension.calibrateSurfaceTensionStartsFromTheShapeAsked PROPERTIES
-    PASS_REGULAR_EXPRESSION "\\(start: shape\\)" TIMEOUT 120)
+    PASS_REGULAR_EXPRESSION "\\(start: shape\\)" TIMEOUT 120
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
