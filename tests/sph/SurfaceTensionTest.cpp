@@ -336,11 +336,24 @@ TEST(SurfaceTension, capillaryTimeStepLimitApplies)
         EXPECT_TRUE(std::isinf(still.wantedDeltaT(0.2)));
     }
     d.sigma = gammaWater;
-    sph::SphSolver solver(cloud, d.sphSchemes(), d.sphSolution(), d.transportProperties(),
-                          d.gravity(), d.sphProperties());
-    const scalar limit = sph::SphSolver::capillaryTimeStepFactor
-                       *std::sqrt(rho0*l0*l0*l0/(2*sph::pi*gammaWater));
-    EXPECT_NEAR(solver.wantedDeltaT(0.2), limit, 1e-12*limit);
+    const scalar brackbill = std::sqrt(rho0*l0*l0*l0/(2*sph::pi*gammaWater));
+    for (const scalar factor : {0.1, 0.3})
+    {
+        d.sphSolutionExtra = "capillaryTimeStepFactor " + d.num(factor) + ";";
+        const sph::Dictionary sphSolution = d.sphSolution();
+        sph::SphSolver solver(cloud, d.sphSchemes(), sphSolution, d.transportProperties(),
+                              d.gravity(), d.sphProperties());
+        EXPECT_EQ(solver.capillaryTimeStepFactor(), factor);
+        EXPECT_NEAR(solver.wantedDeltaT(0.2), factor*brackbill, 1e-12*brackbill);
+        EXPECT_TRUE(sphSolution.unusedEntries().empty());
+    }
+    for (const char* bad : {"0", "1.5", "-0.2"})
+    {
+        d.sphSolutionExtra = std::string("capillaryTimeStepFactor ") + bad + ";";
+        EXPECT_THROW(sph::SphSolver(cloud, d.sphSchemes(), d.sphSolution(),
+                                    d.transportProperties(), d.gravity(), d.sphProperties()),
+                     sph::Error) << bad;
+    }
 }
 
 

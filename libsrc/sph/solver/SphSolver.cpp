@@ -121,6 +121,7 @@ SphSolver::SphSolver
     support_(kernelSupport(kernel_)),
     velocityScale_(gravityVelocityScale(g.get<Vector3>("value"), cloud.positions)),
     rampTime_(g.getOrDefault<double>("rampTime", 0)),
+    capillaryFactor_(sphSolution.getOrDefault<double>("capillaryTimeStepFactor", 0.1)),
     corrector_(sphSolution, kernel_, l0_, rho0_),
     forces_(g.get<Vector3>("value"), nu_, corrector_.mass()/rho0_, kernel_, l0_,
             sphSchemes.findDict("viscosity")),
@@ -138,6 +139,12 @@ SphSolver::SphSolver
     if (cloud.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()/2))
     {
         throw Error("too many particles for 32-bit particle indices");
+    }
+
+    if (!(capillaryFactor_ > 0 && capillaryFactor_ <= 1))
+    {
+        sphSolution.fail("capillaryTimeStepFactor",
+                         "expected a factor in (0, 1] of the capillary time-step limit");
     }
 
     if (!(rampTime_ >= 0))
@@ -633,7 +640,7 @@ scalar SphSolver::wantedDeltaT(scalar maxCo) const
     }
     if (sigma_ > 0)
     {
-        dt = std::min(dt, capillaryTimeStepFactor*std::sqrt(rho0_*l0_*l0_*l0_/(2*pi*sigma_)));
+        dt = std::min(dt, capillaryFactor_*std::sqrt(rho0_*l0_*l0_*l0_/(2*pi*sigma_)));
     }
     return dt;
 }

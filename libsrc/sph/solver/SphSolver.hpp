@@ -122,18 +122,21 @@ Description
     Time step (wantedDeltaT): the smallest of
         maxCo l0 / max(max fluid speed, sqrt(|g| H)),
         0.125 h^2 / nu                        (viscous limit),
-        0.1 sqrt(rho0 l0^3/(2 pi sigma))      (capillary limit, with sigma > 0;
-                                               capillaryTimeStepFactor),
+        f sqrt(rho0 l0^3/(2 pi sigma))        (capillary limit, with sigma > 0;
+                                               f = capillaryTimeStepFactor, 0.1),
     with H the extent of all particles along g when the solver was built
     (a velocity scale for a fluid starting at rest). RunTime applies
     maxDeltaT and the landing on write times. The capillary factor is
-    0.1 rather than Brackbill's 1 because the pairwise attraction pulls the
-    outer particle layer inwards with about 3.3 c gamma/(rho0 l0^2) (a
-    cohesive pressure of order gamma/l0, not gamma/R), which the
-    corrections hold by a compression growing like dt^2: on a water
-    droplet of radius 7 l0 (Wendland C2, h = 1.3 l0) the largest
-    compression after 1 ms was 7.6 %
-    at factor 0.5, 1.9 % at 0.25, 0.46 % at 0.1 and 0.07 % at 0.05.
+    0.1 by default rather than Brackbill's 1 because the pairwise
+    attraction pulls the outer particle layer inwards with about
+    3.3 c gamma/(rho0 l0^2) (a cohesive pressure of order gamma/l0, not
+    gamma/R), which the corrections hold by a compression growing like
+    dt^2: on a water droplet of radius 7 l0 (Wendland C2, h = 1.3 l0) the
+    largest compression after 1 ms was 7.6 % at factor 0.5, 1.9 % at 0.25,
+    0.46 % at 0.1 and 0.07 % at 0.05. With surfaceAttraction the
+    calibration droplet's period is -1.6 % off Rayleigh at 0.1 and -5.8 %
+    at 0.2, and the droplet goes unstable at 0.7
+    (tests/benchmarks/capillaryTimeStep, docs/benchmarks.md).
 
 Usage
     system/sphSchemes:
@@ -143,7 +146,9 @@ Usage
     neighbourSearch { skin 0.1; }   // fraction of the support radius
     \endverbatim
     system/sphSolution: nCorrectors, relaxation, densityTolerance,
-    freeSurface (DensityCorrector.hpp), guard (InstabilityGuard.hpp).
+    freeSurface (DensityCorrector.hpp), guard (InstabilityGuard.hpp),
+    `capillaryTimeStepFactor 0.1;` (the factor of the capillary limit
+    above, in (0, 1]; used only when sigma > 0).
     constant/transportProperties: `rho0 998.2; nu 1e-6;` (or `mu 1e-3;`),
     `sigma 0.0728;` with its coefficient (SurfaceTension_Kanaya.hpp).
     constant/g: `value (0 0 -9.81);`, optional `rampTime 0.1;` [s].
@@ -244,8 +249,8 @@ public:
     static scalar gravityRamp(scalar t, scalar T);
     scalar gravityRampTime() const { return rampTime_; }
 
-    //- Safety factor on the capillary time-step limit.
-    static constexpr scalar capillaryTimeStepFactor = 0.1;
+    //- The capillary limit's factor (sphSolution capillaryTimeStepFactor).
+    scalar capillaryTimeStepFactor() const { return capillaryFactor_; }
 
     //- The step the solver's limits allow (see above).
     scalar wantedDeltaT(scalar maxCo) const;
@@ -293,6 +298,7 @@ private:
     scalar support_;
     scalar velocityScale_;      // sqrt(|g| H)
     scalar rampTime_;           // gravity ramp time T (0: none)
+    scalar capillaryFactor_;    // of the capillary time-step limit
     DensityCorrector corrector_;
     ExplicitForces forces_;
     SolidMotion solidMotion_;
