@@ -3,6 +3,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The environment of every test: ctest -j2 runs two tests at once on two
+# cores, so each runs on one thread, and threads that wait sleep. Beside
+# another test's two threads a drop test took 46 s (3.2 s alone on one
+# thread; 6.6 s alone on two passive threads: 262 particles cannot feed
+# two). The tests of the thread count set it themselves
+# (omp_set_num_threads).
+set(SPH_TEST_ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
 # sph_add_gtest(name SOURCES... LIBS...)
 function(sph_add_gtest name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -19,11 +27,8 @@ function(sph_add_gtest name)
     target_compile_definitions(${name} PRIVATE
         SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-    # Passive waiting: ctest runs two tests at once on two cores, and threads
-    # that spin at barriers beside another test's took up to 100 times as
-    # long (a drop test 270 s instead of 2 s on a loaded machine).
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-        PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive")
+        PROPERTIES ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")
 endfunction()
 
 add_subdirectory(core)

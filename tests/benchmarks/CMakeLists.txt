@@ -8,4 +8,4 @@ set_target_properties(pairCount PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BI
 add_test(NAME Benchmarks.smokeRunWritesTablesCsvAndPlots
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkBenchmarkSmoke ${CMAKE_CURRENT_BINARY_DIR}/smokeResults)
 set_tests_properties(Benchmarks.smokeRunWritesTablesCsvAndPlots PROPERTIES TIMEOUT 300
-    ENVIRONMENT "SPH_BIN_DIR=$<TARGET_FILE_DIR:sphFoam>;SPH_TEST_BIN_DIR=$<TARGET_FILE_DIR:pairCount>")
+    ENVIRONMENT "SPH_BIN_DIR=$<TARGET_FILE_DIR:sphFoam>;SPH_TEST_BIN_DIR=$<TARGET_FILE_DIR:pairCount>;${SPH_TEST_ENVIRONMENT}")

@@ -22,13 +22,16 @@ if(SPH_PVPYTHON)
     # A few solver steps (the tutorial's own end time takes minutes); the
     # picture is rendered too.
     set_tests_properties(Tutorials.rotatingDiskSector40RunsAndOpensInParaView
-        PROPERTIES TIMEOUT 600 ENVIRONMENT "SPH_END_TIME=1e-05")
+        PROPERTIES TIMEOUT 600 ENVIRONMENT "SPH_END_TIME=1e-05;${SPH_TEST_ENVIRONMENT}")
 endif()
 
 add_test(NAME RunFunctions.behaveAsAllrunScriptsExpect
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkRunFunctions ${PROJECT_SOURCE_DIR})
 
 # Validation cases (each file registers the ctest cases of one tutorial).
+# Each long one states its COST, about its run time in seconds, so that a
+# fresh build's `ctest -j2`, which has no timings yet, starts the longest
+# first instead of ending on one of them alone.
 foreach(validation hydrostatic damBreak channels filmThinning surfaceTension)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${validation}.cmake OPTIONAL)
 endforeach()

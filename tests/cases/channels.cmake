@@ -12,5 +12,5 @@ foreach(channel poiseuille couette)
             ${CMAKE_CURRENT_BINARY_DIR}/validation ${channel} -test
             channelProfile -case test -latestTime -check)
     set_tests_properties(Validation.${channel}SteadyProfileWithin3Percent
-        PROPERTIES TIMEOUT 300)
+        PROPERTIES TIMEOUT 300 ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")
 endforeach()

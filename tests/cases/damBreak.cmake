@@ -12,4 +12,4 @@ add_test(NAME Validation.damBreakFrontWithin10PercentOfMartinMoyceWithTheRelease
         ${CMAKE_CURRENT_BINARY_DIR}/validation damBreak ""
         surgeFront -checkWithLag)
 set_tests_properties(Validation.damBreakFrontWithin10PercentOfMartinMoyceWithTheReleaseLag
-    PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+    PROPERTIES TIMEOUT 600 COST 25 ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")

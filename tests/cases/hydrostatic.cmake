@@ -12,5 +12,5 @@ add_test(NAME Validation.hydrostaticColumnRestsAfterSettling
         ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:particleSetup>
         ${CMAKE_CURRENT_BINARY_DIR}/validation hydrostatic -settle
         hydrostaticCheck -case settle -time 10: -check)
-set_tests_properties(Validation.hydrostaticColumnRestsAfterSettling PROPERTIES TIMEOUT 600
-    ENVIRONMENT OMP_NUM_THREADS=1)   # 576 particles: one thread is faster
+set_tests_properties(Validation.hydrostaticColumnRestsAfterSettling PROPERTIES TIMEOUT 600 COST 60
+    ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")

@@ -10,33 +10,31 @@
 # -displaced): -2.05 % of Rayleigh's period, and -0.17 % when the pair
 # force's product is rounded in another order. The exact lattice is no
 # check: it rings at +0.09 % with the one rounding and shows no period at
-# all with the other (docs/surfaceTension.md). Passive waiting: ctest
-# runs two tests at once.
+# all with the other (docs/surfaceTension.md).
 add_test(NAME Validation.oscillatingDropletRingsAtRayleighsPeriod
     COMMAND $<TARGET_FILE:calibrateSurfaceTension>
         -case ${PROJECT_SOURCE_DIR}/tutorials/oscillatingDroplet
         -measure -displaced -check 0.05)
 set_tests_properties(Validation.oscillatingDropletRingsAtRayleighsPeriod
-    PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+    PROPERTIES TIMEOUT 900 COST 110 ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")
 
 # The jet breaks up into the fastest-growing mode's drops (runJetBreakup:
-# tutorials/liquidJet as shipped, Allrun -check).
+# tutorials/liquidJet as shipped to 25 ms, Allrun -check).
 add_test(NAME Validation.liquidJetBreaksIntoTheFastestModesDrops
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runJetBreakup
         ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:particleSetup>
         ${CMAKE_CURRENT_BINARY_DIR}/validation/surfaceTension)
-set_tests_properties(Validation.liquidJetBreaksIntoTheFastestModesDrops PROPERTIES TIMEOUT 1800)
+set_tests_properties(Validation.liquidJetBreaksIntoTheFastestModesDrops PROPERTIES TIMEOUT 1800 COST 250
+    ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")
 
 # -start shape reaches the droplet set-up (the stretched ellipsoid at rest).
-# One thread: 268 particles need no second, and two threads that spin at
-# barriers next to the jet's two took over 120 s instead of 1 s.
 add_test(NAME SurfaceTension.calibrateSurfaceTensionStartsFromTheShapeAsked
     COMMAND $<TARGET_FILE:calibrateSurfaceTension>
         -case ${PROJECT_SOURCE_DIR}/tutorials/oscillatingDroplet
         -measure -start shape -radius 4 -periods 1.5)
 set_tests_properties(SurfaceTension.calibrateSurfaceTensionStartsFromTheShapeAsked PROPERTIES
     PASS_REGULAR_EXPRESSION "\\(start: shape\\)" TIMEOUT 120
-    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+    ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")
 
 # tutorials/sessileDrop runs as a user runs it, shortened to 4 ms (the
 # physics of the drop on the wall is asserted by the SurfaceTension.drop*
@@ -50,4 +48,4 @@ add_test(NAME Tutorials.sessileDropRunsAndOpensInParaView
         ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:particleSetup>
         ${CMAKE_CURRENT_BINARY_DIR}/tutorials/sessileDropCase ${sessileDropViewer})
 set_tests_properties(Tutorials.sessileDropRunsAndOpensInParaView PROPERTIES TIMEOUT 300
-    ENVIRONMENT "SPH_END_TIME=0.004;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+    ENVIRONMENT "SPH_END_TIME=0.004;${SPH_TEST_ENVIRONMENT}")
