@@ -51,8 +51,9 @@ void fillSector(ParticleCloud& cloud, double rMin, double rMax, double zMin, dou
         }
 }
 
-//- The disk tip at l0 = 1 mm in a 30 degree sector, 2 ms.
-void writeCase(const fs::path& dir)
+//- The disk tip at l0 = 1 mm in a 30 degree sector, 2 ms; with
+//  surfaceTension, water's, by the flagship's model on a wetting disk.
+void writeCase(const fs::path& dir, bool surfaceTension = false)
 {
     test::writeText(dir/"system"/"controlDict",
         "application sphFoam; startFrom latestTime; startTime 0; stopAt endTime;"
@@ -63,7 +64,9 @@ void writeCase(const fs::path& dir)
                     " neighbourSearch { skin 0.1; }");
     test::writeText(dir/"system"/"sphSolution", "nCorrectors 5; relaxation 0.5;"
                     " freeSurface compressionOnly; guard { maxSpeed 100; }");
-    test::writeText(dir/"constant"/"transportProperties", "rho0 1000; nu 1e-6;");
+    test::writeText(dir/"constant"/"transportProperties", std::string("rho0 1000; nu 1e-6;")
+        + (surfaceTension ? " sigma 0.0728; surfaceTensionCoefficient 1.545;"
+                            " surfaceTensionModel surfaceAttraction; wettingFactor 1;" : ""));
     test::writeText(dir/"constant"/"g", "value (0 0 -9.81);");
     test::writeText(dir/"constant"/"sphProperties",
         "particleSpacing 0.001;"
@@ -82,9 +85,9 @@ void writeCase(const fs::path& dir)
     writeCloudFields(cloud, cloudPath(dir, "0"), "0/lagrangian/particles", WriteOptions());
 }
 
-int runSolver(const fs::path& dir)
+int runSolver(const fs::path& dir, int threads = 2)
 {
-    return test::runApplication("sphFoam", dir, "", "OMP_NUM_THREADS=2");
+    return test::runApplication("sphFoam", dir, "", "OMP_NUM_THREADS=" + std::to_string(threads));
 }
 
 //- Rows of a postProcessing table (comment lines skipped).
@@ -115,6 +118,7 @@ TEST(RotatingDiskCase, ledgerClosesAndRestartEqualsUninterruptedRun)
     const fs::path restarted = tmp.path()/"restarted";
     writeCase(full);
     ASSERT_EQ(runSolver(full), 0) << test::readText(full/"log.sphFoam");
+    EXPECT_NE(test::readText(full/"log.sphFoam").find("Surface tension: off"), std::string::npos);
 
     // The ledger: a row per write time, created = removed + present - initial.
     const auto rows = readTable(full/"postProcessing"/"particleAccounting"/"0"
@@ -157,4 +161,38 @@ TEST(RotatingDiskCase, ledgerClosesAndRestartEqualsUninterruptedRun)
     EXPECT_EQ(differ, 0u);
     EXPECT_EQ(test::readText(full/"0.002"/"uniform"/"particleAccounting"),
               test::readText(restarted/"0.002"/"uniform"/"particleAccounting"));
+}
+
+
+TEST(RotatingDiskCase, oneAndTwoThreadsAgreeWithSurfaceTensionInflowAndSinks)
+{
+    // Every piece of the flagship in one run (rotational periodicity, the
+    // rotating wetting disk, inflow, sinks, the surface attraction and its
+    // surface weights): the thread count changes only the order of the
+    // statistics' reductions, not a particle's sums, so 1 and 2 threads
+    // create, remove and move the same particles.
+    ASSERT_TRUE(fs::exists(sphFoam)) << "build sphFoam first: " << sphFoam;
+    test::TemporaryDirectory tmp("rotatingDiskThreads");
+    std::vector<ParticleCloud> results;
+    for (const int threads : {1, 2})
+    {
+        const fs::path dir = tmp.path()/("threads" + std::to_string(threads));
+        writeCase(dir, true);
+        ASSERT_EQ(runSolver(dir, threads), 0) << test::readText(dir/"log.sphFoam");
+        EXPECT_NE(test::readText(dir/"log.sphFoam").find(
+                      "Surface tension: sigma = 0.0728, surfaceAttraction, c = 1.545"),
+                  std::string::npos) << test::readText(dir/"log.sphFoam");
+        results.push_back(readCloudFields(cloudPath(dir, "0.002")));
+    }
+    const ParticleCloud& a = results[0];
+    const ParticleCloud& b = results[1];
+    ASSERT_EQ(a.size(), b.size());
+    double maxDiff = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a.origId[i], b.origId[i]) << "particle " << i;
+        ASSERT_EQ(a.kind[i], b.kind[i]) << "particle " << i;
+        maxDiff = std::max(maxDiff, (a.positions[i] - b.positions[i]).norm());
+    }
+    EXPECT_LE(maxDiff, 1e-13*0.001);
 }

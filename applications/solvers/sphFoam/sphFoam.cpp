@@ -101,6 +101,21 @@ void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
         // lattice's summation density exactly rho0 (DensityCorrector.hpp).
         << "Particle mass = rho0/sum_b W = " << c.mass() << " kg ("
         << c.mass()/(solver.rho0()*std::pow(solver.l0(), 3)) << " rho0 l0^3)\n";
+    const sph::SurfaceTensionSettings& st = solver.surfaceTension();
+    if (st.enabled())
+    {
+        std::cout << "Surface tension: sigma = " << st.sigma << ", "
+            << (st.model == sph::SurfaceTensionSettings::Model::attraction
+                ? "attraction" : "surfaceAttraction")
+            << ", c = " << st.coefficient << ", wettingFactor " << st.wetting
+            << " (Young-Dupre cos theta " << st.youngDupreCosine() << ")"
+            << ", capillary step limit " << solver.capillaryDeltaT() << " s (factor "
+            << solver.capillaryTimeStepFactor() << ")\n";
+    }
+    else
+    {
+        std::cout << "Surface tension: off\n";
+    }
     for (const sph::PeriodicPair& p : solver.halo().pairs())
     {
         if (p.rotational)

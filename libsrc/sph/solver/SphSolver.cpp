@@ -155,10 +155,8 @@ SphSolver::SphSolver
     // OpenFOAM's constant/g carries its dimensions; the value is SI anyway.
     g.findEntry("dimensions");
 
-    const SurfaceTensionSettings tension =
-        SurfaceTensionSettings::read(transportProperties, sphSchemes, kernel_, l0_);
-    forces_.setSurfaceTension(tension, rho0_, l0_, kernel_);
-    sigma_ = tension.sigma;
+    tension_ = SurfaceTensionSettings::read(transportProperties, sphSchemes, kernel_, l0_);
+    forces_.setSurfaceTension(tension_, rho0_, l0_, kernel_);
 
     // The walls' velocities are those of their motion from the start.
     solids_.clear();
@@ -638,11 +636,15 @@ scalar SphSolver::wantedDeltaT(scalar maxCo) const
         const scalar h = kernelH(kernel_);
         dt = std::min(dt, 0.125*h*h/nu_);
     }
-    if (sigma_ > 0)
-    {
-        dt = std::min(dt, capillaryFactor_*std::sqrt(rho0_*l0_*l0_*l0_/(2*pi*sigma_)));
-    }
-    return dt;
+    return std::min(dt, capillaryDeltaT());
+}
+
+
+scalar SphSolver::capillaryDeltaT() const
+{
+    return tension_.enabled()
+         ? capillaryFactor_*std::sqrt(rho0_*l0_*l0_*l0_/(2*pi*tension_.sigma))
+         : std::numeric_limits<scalar>::infinity();
 }
 
 

@@ -175,6 +175,7 @@ Usage
 #include "sph/boundaries/Sinks.hpp"
 #include "sph/boundaries/SolidMotion.hpp"
 #include "sph/forces/ExplicitForces.hpp"
+#include "sph/forces/SurfaceTensionSettings.hpp"
 #include "sph/kernels/Kernel.hpp"
 #include "sph/neighbours/NeighbourList.hpp"
 #include "sph/pressure/DensityCorrector.hpp"
@@ -273,7 +274,10 @@ public:
     scalar rho0() const { return rho0_; }
     scalar nu() const { return nu_; }
     //- Surface tension gamma (0: off).
-    scalar sigma() const { return sigma_; }
+    scalar sigma() const { return tension_.sigma; }
+    const SurfaceTensionSettings& surfaceTension() const { return tension_; }
+    //- The capillary limit of the step (infinity without surface tension).
+    scalar capillaryDeltaT() const;
     const ExplicitForces& forces() const { return forces_; }
     const Vector3& g() const { return forces_.g(); }
     const DensityCorrector& corrector() const { return corrector_; }
@@ -293,7 +297,7 @@ private:
     scalar l0_;
     scalar rho0_;
     scalar nu_;
-    scalar sigma_ = 0;
+    SurfaceTensionSettings tension_;
     Kernel kernel_;
     scalar support_;
     scalar velocityScale_;      // sqrt(|g| H)
