@@ -87,6 +87,15 @@ DropletRun runDroplet(const DropletSettings& d, scalar c, unsigned realisation)
     run.R = std::cbrt(3*scalar(run.particles)/(4*pi))*d.l0;
     run.rayleighPeriod = sph::rayleighPeriod(run.sigma, run.rho0, run.R);
     run.lambRate = lambDampingRate(run.nu, run.R);
+    {
+        std::ostringstream os;
+        os << kernelTypeName(solver.kernel()) << " h = " << kernelH(solver.kernel())/d.l0
+           << " l0, " << solver.corrector().nCorrectors() << " corrections, freeSurface "
+           << (solver.corrector().freeSurface() == DensityCorrector::FreeSurface::full
+               ? "full" : "compressionOnly")
+           << ", capillaryTimeStepFactor " << solver.capillaryTimeStepFactor();
+        run.solverSettings = os.str();
+    }
 
     const scalar endTime = d.periods*run.rayleighPeriod;
     const scalar sampleInterval = run.rayleighPeriod/d.samplesPerPeriod;

@@ -70,6 +70,7 @@ Usage
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace sph
@@ -108,6 +109,10 @@ struct DropletRun
     scalar sigma = 0;
     scalar rayleighPeriod = 0;
     scalar lambRate = 0;
+    //- The solver settings the period depends on (kernel, h, corrections,
+    //  free surface, capillary step factor), as text: a coefficient
+    //  calibrated with them belongs to them.
+    std::string solverSettings;
     Oscillation oscillation;
     long steps = 0;
     scalar runTime = 0;             // wall seconds

@@ -112,6 +112,18 @@ void printTry(int k, const sph::DropletEnsemble& e, sph::scalar l0)
     std::cout << os.str() << std::flush;
 }
 
+//- The period against Rayleigh's, the decay against Lamb's and the
+//  settings they were measured with.
+void printResult(const sph::DropletEnsemble& e)
+{
+    const sph::DropletRun& r = e.first();
+    std::cout << "Period " << e.meanPeriod() << " s, Rayleigh " << r.rayleighPeriod
+              << " s: error " << formatFixed(100*e.periodError(), 2) << " %\n"
+              << "Amplitude decay rate " << e.meanDampingRate() << " 1/s, Lamb 5 nu/R^2 = "
+              << r.lambRate << " 1/s\n"
+              << "Solver settings: " << r.solverSettings << "\n";
+}
+
 void writeCalibration
 (
     const fs::path& file,
@@ -152,6 +164,7 @@ void writeCalibration
        << (sph::SurfaceTensionSettings::readModel(d.transportProperties)
            == sph::SurfaceTensionSettings::Model::attraction ? "attraction" : "surfaceAttraction")
        << ".\n"
+       << "// Solver settings: " << r.solverSettings << "; the coefficient belongs to them.\n"
        << "// c = C_A l0^2; continuum estimate 120/(31 pi) = "
        << formatFixed(sph::SurfaceTensionSettings::continuumCoefficient(), 4)
        << " (SurfaceTension_Kanaya.hpp).\n\n";
@@ -227,15 +240,12 @@ void run(sph::Application& app)
     {
         printHeader();
         const sph::DropletEnsemble e = sph::runDroplets(d, c0);
-        const sph::DropletRun& r = e.first();
         printTry(1, e, d.l0);
         long steps = 0;
         for (const sph::DropletRun& ri : e.runs) steps += ri.steps;
-        std::cout << "\nPeriod " << e.meanPeriod() << " s, Rayleigh " << r.rayleighPeriod
-                  << " s: error " << formatFixed(100*e.periodError(), 2) << " %\n"
-                  << "Amplitude decay rate " << e.meanDampingRate() << " 1/s, Lamb 5 nu/R^2 = "
-                  << r.lambRate << " 1/s\n"
-                  << "Run time " << formatFixed(e.runTime(), 1) << " s (" << steps << " steps)\n";
+        std::cout << "\n";
+        printResult(e);
+        std::cout << "Run time " << formatFixed(e.runTime(), 1) << " s (" << steps << " steps)\n";
         if (app.found("check"))
         {
             const double tol = app.args()["check"].as<double>();
@@ -259,17 +269,13 @@ void run(sph::Application& app)
         [&](const sph::DropletEnsemble& e) { printTry(++k, e, d.l0); }
     );
     const sph::DropletEnsemble& e = cal.tries.back();
-    const sph::DropletRun& r = e.first();
     double total = 0;
     for (const auto& t : cal.tries) total += t.runTime();
     std::cout << "\n" << (cal.converged ? "Converged" : "Not converged") << " after "
               << cal.tries.size() << " tries: surfaceTensionCoefficient " << e.coefficient
-              << " (continuum estimate " << sph::SurfaceTensionSettings::continuumCoefficient() << ")\n"
-              << "Period " << e.meanPeriod() << " s, Rayleigh " << r.rayleighPeriod
-              << " s: error " << formatFixed(100*e.periodError(), 2) << " %\n"
-              << "Amplitude decay rate " << e.meanDampingRate() << " 1/s, Lamb 5 nu/R^2 = "
-              << r.lambRate << " 1/s\n"
-              << "Run time " << formatFixed(e.runTime(), 1) << " s per try, "
+              << " (continuum estimate " << sph::SurfaceTensionSettings::continuumCoefficient() << ")\n";
+    printResult(e);
+    std::cout << "Run time " << formatFixed(e.runTime(), 1) << " s per try, "
               << formatFixed(total, 1) << " s in all\n";
     if (!cal.converged)
     {
