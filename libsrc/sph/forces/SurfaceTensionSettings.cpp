@@ -49,6 +49,12 @@ SurfaceTensionSettings::Model SurfaceTensionSettings::readModel(const Dictionary
 }
 
 
+const char* SurfaceTensionSettings::modelName(Model model)
+{
+    return model == Model::attraction ? "attraction" : "surfaceAttraction";
+}
+
+
 SurfaceTensionSettings SurfaceTensionSettings::read
 (
     const Dictionary& transportProperties,

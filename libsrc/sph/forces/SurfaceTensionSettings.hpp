@@ -70,6 +70,9 @@ struct SurfaceTensionSettings
 
     //- The model named by transportProperties' surfaceTensionModel.
     static Model readModel(const Dictionary& transportProperties);
+
+    //- Its surfaceTensionModel word.
+    static const char* modelName(Model model);
 };
 
 } // namespace sph
