@@ -286,10 +286,10 @@ void ExplicitForces::surfaceWeights
             Vector3 g = Vector3::Zero();
             for (const std::uint32_t* b = lists.begin(t); b != lists.end(t); ++b)
             {
+                // Clamped to the support, where the gradient is 0, rather
+                // than skipped: no unpredictable branch (DensityCorrector.cpp).
                 const Vector3 xab = xa - x[*b];
-                const scalar r2 = xab.squaredNorm();
-                if (r2 >= support2) continue;
-                g += k.gradW(xab, std::sqrt(r2));
+                g += k.gradW(xab, std::sqrt(std::min(xab.squaredNorm(), support2)));
             }
             w[a] = std::min(scale*g.norm(), scalar(1));
         }

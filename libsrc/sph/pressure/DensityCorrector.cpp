@@ -44,10 +44,11 @@ void densityLoop(const K& kernel, const NeighbourList& lists,
         scalar sum = w0;
         for (const std::uint32_t* b = lists.begin(t); b != lists.end(t); ++b)
         {
-            // A quarter of the list lies in the skin, beyond the support:
-            // skipping it saves the square root.
-            const scalar r2 = (xa - x[*b]).squaredNorm();
-            if (r2 < support2) sum += kernel.W(std::sqrt(r2));
+            // A quarter of the list lies in the skin, beyond the support,
+            // where the kernel is 0: clamping there instead of skipping
+            // takes the branch, unpredictable, out of the loop.
+            const scalar r2 = std::min((xa - x[*b]).squaredNorm(), support2);
+            sum += kernel.W(std::sqrt(r2));
         }
         rho[a] = m*sum;
     }
@@ -72,18 +73,14 @@ void displacementLoop(const K& kernel, const NeighbourList& lists,
         for (const std::uint32_t* b = lists.begin(t); b != lists.end(t); ++b)
         {
             const Vector3 xab = xa - x[*b];
-            const scalar r2 = xab.squaredNorm();
-            if (r2 < support2)
+            const scalar r = std::sqrt(std::min(xab.squaredNorm(), support2));    // as above
+            scalar Pab = Pa + P[*b];
+            if constexpr (Tensile)
             {
-                const scalar r = std::sqrt(r2);
-                scalar Pab = Pa + P[*b];
-                if constexpr (Tensile)
-                {
-                    const scalar w = kernel.W(r)*invWdq;
-                    Pab += s0*(w*w)*(w*w);
-                }
-                sum += (Pab*kernel.F(r))*xab;
+                const scalar w = kernel.W(r)*invWdq;
+                Pab += s0*(w*w)*(w*w);
             }
+            sum += (Pab*kernel.F(r))*xab;
         }
         dr[a] = -Km*sum;
     }
