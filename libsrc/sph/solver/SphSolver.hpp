@@ -134,8 +134,9 @@ Description
     dt^2: on a water droplet of radius 7 l0 (Wendland C2, h = 1.3 l0) the
     largest compression after 1 ms was 7.6 % at factor 0.5, 1.9 % at 0.25,
     0.46 % at 0.1 and 0.07 % at 0.05. With surfaceAttraction the
-    calibration droplet's period is +4.4 % off Rayleigh at 0.05, -1.6 %
-    at 0.1 (where its coefficient was calibrated) and -5.8 % at 0.2, and
+    calibration droplet's period is +7.3 % off Rayleigh at 0.025, +4.4 %
+    at 0.05, -1.6 % at 0.1 (where its coefficient was calibrated) and
+    -5.8 % at 0.2 (an error first order in the step), and
     the droplet goes unstable at 0.7 (tests/benchmarks/capillaryTimeStep,
     docs/benchmarks.md): the coefficient belongs to the factor.
 
