@@ -91,8 +91,7 @@ DropletRun runDroplet(const DropletSettings& d, scalar c, unsigned realisation)
         std::ostringstream os;
         os << kernelTypeName(solver.kernel()) << " h = " << kernelH(solver.kernel())/d.l0
            << " l0, " << solver.corrector().nCorrectors() << " corrections, freeSurface "
-           << (solver.corrector().freeSurface() == DensityCorrector::FreeSurface::full
-               ? "full" : "compressionOnly")
+           << solver.corrector().freeSurfaceName()
            << ", capillaryTimeStepFactor " << solver.capillaryTimeStepFactor();
         run.solverSettings = os.str();
     }

@@ -149,6 +149,11 @@ public:
     scalar relaxation() const { return kappa_; }
     scalar densityTolerance() const { return tolerance_; }
     FreeSurface freeSurface() const { return freeSurface_; }
+    //- Its sphSolution word: compressionOnly or full.
+    const char* freeSurfaceName() const
+    {
+        return freeSurface_ == FreeSurface::full ? "full" : "compressionOnly";
+    }
     scalar mass() const { return mass_; }
     scalar rho0() const { return rho0_; }
     //- G of latticeStiffestMode.
