@@ -27,8 +27,11 @@ function(sph_add_gtest name)
     target_compile_definitions(${name} PRIVATE
         SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    # The discovered tests' properties are a flat list, which would split
+    # SPH_TEST_ENVIRONMENT: one variable a property instead.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-        PROPERTIES ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")
+        PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1
+                   ENVIRONMENT_MODIFICATION OMP_WAIT_POLICY=set:passive)
 endfunction()
 
 add_subdirectory(core)
