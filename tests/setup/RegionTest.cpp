@@ -42,7 +42,7 @@ const char* flagshipSector =
 
 TEST(Region, registersEveryShapeType)
 {
-    const std::vector<std::string> types = Region::types();
+    const std::vector<std::string> types = Region::Selection::words();
     for (const char* t : {"annularSector", "box", "cylinder", "ellipsoid", "sphere"})
     {
         EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
@@ -306,7 +306,7 @@ TEST(Region, unknownTypeListsEveryValidTypeAtTheTypeEntry)
         EXPECT_EQ(e.where().line, 3);
         EXPECT_NE(msg.find("particleSetupDict:3"), std::string::npos) << msg;
         EXPECT_NE(msg.find("torus"), std::string::npos) << msg;
-        for (const std::string& t : Region::types())
+        for (const std::string& t : Region::Selection::words())
         {
             EXPECT_NE(msg.find(t), std::string::npos) << t << " missing in: " << msg;
         }

@@ -44,4 +44,15 @@ std::pair<scalar, scalar> readRange(const Dictionary& dict, const std::string& k
     return {values[0], values[1]};
 }
 
+scalar readAngularSpeed(const Dictionary& dict)
+{
+    const bool hasRpm = dict.found("rpm");
+    if (hasRpm == dict.found("omega"))
+    {
+        dict.fail(hasRpm ? "omega" : "rpm",
+                  "give exactly one of 'rpm' [1/min] and 'omega' [rad/s]");
+    }
+    return hasRpm ? dict.get<double>("rpm")*2*pi/60 : dict.get<double>("omega");
+}
+
 } // namespace sph

@@ -25,4 +25,8 @@ Vector3 readDirection(const Dictionary& dict, const std::string& keyword);
 //- A two-value entry `(lo hi)` with lo < hi.
 std::pair<scalar, scalar> readRange(const Dictionary& dict, const std::string& keyword);
 
+//- An angular speed [rad/s] given as exactly one of `rpm` [1/min] and
+//  `omega` [rad/s].
+scalar readAngularSpeed(const Dictionary& dict);
+
 } // namespace sph

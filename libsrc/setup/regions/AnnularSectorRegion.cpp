@@ -18,7 +18,7 @@ namespace sph
 namespace
 {
 
-const Region::Add<AnnularSectorRegion> registered;
+const Region::Selection::Add<AnnularSectorRegion> addAnnularSectorRegion;
 
 // Angles this close to a side count as on it (boundary included).
 constexpr scalar angleTolerance = 1e-12;

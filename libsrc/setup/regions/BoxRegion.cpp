@@ -7,7 +7,7 @@ namespace sph
 
 namespace
 {
-const Region::Add<BoxRegion> registered;
+const Region::Selection::Add<BoxRegion> addBoxRegion;
 }
 
 BoxRegion::BoxRegion(const std::string& name, const Dictionary& dict)

@@ -8,7 +8,7 @@ namespace sph
 
 namespace
 {
-const Region::Add<CylinderRegion> registered;
+const Region::Selection::Add<CylinderRegion> addCylinderRegion;
 }
 
 CylinderRegion::CylinderRegion(const std::string& name, const Dictionary& dict)
@@ -24,7 +24,7 @@ CylinderRegion::CylinderRegion(const std::string& name, const Dictionary& dict)
     axis_ /= length_;
     if (const Dictionary* surface = dict.findDict("surfacePerturbation"))
     {
-        surface_.emplace(*surface, radius_, length_);
+        surface_ = SurfacePerturbation::New(*surface, radius_, length_);
     }
     else if (dict.found("surfacePerturbation"))
     {

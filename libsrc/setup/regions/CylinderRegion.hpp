@@ -58,7 +58,7 @@ private:
     scalar radius_;
     Vector3 axis_;      // unit, point1 to point2
     scalar length_;
-    std::optional<SurfacePerturbation> surface_;
+    std::unique_ptr<SurfacePerturbation> surface_;
 };
 
 } // namespace sph

@@ -7,7 +7,7 @@ namespace sph
 
 namespace
 {
-const Region::Add<EllipsoidRegion> registered;
+const Region::Selection::Add<EllipsoidRegion> addEllipsoidRegion;
 }
 
 EllipsoidRegion::EllipsoidRegion(const std::string& name, const Dictionary& dict)

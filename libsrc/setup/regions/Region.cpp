@@ -5,34 +5,9 @@
 namespace sph
 {
 
-std::map<std::string, Region::Constructor>& Region::table()
-{
-    // Function-local, so it exists before the first registration whatever
-    // the order of static initialisation.
-    static std::map<std::string, Constructor> constructors;
-    return constructors;
-}
-
-std::vector<std::string> Region::types()
-{
-    std::vector<std::string> words;
-    for (const auto& [word, ctor] : table()) words.push_back(word);
-    return words;
-}
-
 std::unique_ptr<Region> Region::New(const std::string& name, const Dictionary& dict)
 {
-    const std::string type = dict.get<std::string>("type");
-    const auto found = table().find(type);
-    if (found == table().end())
-    {
-        std::string valid;
-        for (const std::string& word : types()) valid += " " + word;
-        dict.fail("type", "unknown region type '" + type
-                + "' for region '" + name + "'; valid types:" + valid);
-    }
-
-    std::unique_ptr<Region> region = found->second(name, dict);
+    std::unique_ptr<Region> region = Selection::New(dict, {"type", "region", ""}, name, dict);
 
     // Read here rather than in the constructor: which lattices a shape
     // offers depends on the shape, known only once it is constructed.
@@ -55,8 +30,8 @@ Region::Region(const std::string& name, const Dictionary& dict)
 :
     name_(name),
     kind_(kindFromName(dict.getWord("kind", {"fluid", "solid", "inflow"}))),
-    velocity_(dict.isDict("velocity") ? InitialVelocity(dict.subDict("velocity"))
-                                      : InitialVelocity()),
+    velocity_(dict.isDict("velocity") ? InitialVelocity::New(dict.subDict("velocity"))
+                                      : InitialVelocity::zero()),
     perturbation_(dict.getOrDefault<double>("perturbation", 0)),
     perturbationSeed_(dict.getOrDefault<label>("perturbationSeed", 1))
 {

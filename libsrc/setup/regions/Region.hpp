@@ -2,10 +2,9 @@
 Description
     A named region of space filled with particles of one kind: the base of
     the region types (box, cylinder, annularSector, sphere, ellipsoid, ...),
-    chosen by the `type` word, OpenFOAM run-time-selection style. Each type
-    registers itself in its own .cpp with `Region::Add<Type>`, so adding a
-    type touches no existing file; Region::New() looks the word up and on a
-    miss the error lists every valid type.
+    chosen by the `type` word through RunTimeSelection: each type
+    registers itself in its own .cpp, so adding a type touches no existing
+    file; on an unknown word the error lists every valid type.
 
     Entries common to all types: kind (required), velocity (optional,
     default zero, see InitialVelocity), lattice (optional override of the
@@ -36,10 +35,10 @@ Usage
 #pragma once
 
 #include "core/fields/ParticleCloud.hpp"
+#include "core/selection/RunTimeSelection.hpp"
 #include "setup/lattice/Lattice.hpp"
 #include "setup/velocity/InitialVelocity.hpp"
 
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,37 +48,17 @@ Usage
 namespace sph
 {
 
-class Dictionary;
-
 class Region
 {
 public:
-    using Constructor =
-        std::unique_ptr<Region> (*)(const std::string& name, const Dictionary& dict);
-
-    //- Registers Type (which names itself by Type::typeName) at static
-    //  initialisation: `const Region::Add<BoxRegion> registered;`
-    template<class Type>
-    struct Add
-    {
-        Add()
-        {
-            table()[Type::typeName] =
-                [](const std::string& name, const Dictionary& dict)
-                -> std::unique_ptr<Region>
-                {
-                    return std::make_unique<Type>(name, dict);
-                };
-        }
-    };
+    //- The table of region types; each registers itself in its own .cpp:
+    //  `const Region::Selection::Add<BoxRegion> addBoxRegion;`
+    using Selection = RunTimeSelection<Region, const std::string&, const Dictionary&>;
 
     //- Construct the region of the type named by dict's `type` entry and
     //  read its lattice choice. Throws IOError listing the valid types.
     static std::unique_ptr<Region> New(const std::string& name,
                                        const Dictionary& dict);
-
-    //- The registered type words, sorted.
-    static std::vector<std::string> types();
 
     virtual ~Region() = default;
 
@@ -89,7 +68,7 @@ public:
     const std::string& name() const { return name_; }
     virtual const char* type() const = 0;
     ParticleKind kind() const { return kind_; }
-    const InitialVelocity& velocity() const { return velocity_; }
+    const InitialVelocity& velocity() const { return *velocity_; }
 
     //- Amplitude of the random offsets, in l0 (0: none), and their seed.
     scalar perturbation() const { return perturbation_; }
@@ -124,11 +103,9 @@ protected:
     virtual bool polarByDefault() const { return false; }
 
 private:
-    static std::map<std::string, Constructor>& table();
-
     std::string name_;
     ParticleKind kind_;
-    InitialVelocity velocity_;
+    std::unique_ptr<InitialVelocity> velocity_;
     std::optional<LatticeType> lattice_;
     scalar perturbation_;
     unsigned long perturbationSeed_;

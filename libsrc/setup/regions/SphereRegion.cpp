@@ -8,7 +8,7 @@ namespace sph
 
 namespace
 {
-const Region::Add<SphereRegion> registered;
+const Region::Selection::Add<SphereRegion> addSphereRegion;
 }
 
 SphereRegion::SphereRegion(const std::string& name, const Dictionary& dict)

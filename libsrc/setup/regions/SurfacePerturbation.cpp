@@ -1,44 +1,31 @@
 #include "setup/regions/SurfacePerturbation.hpp"
 
-#include "core/dictionary/Dictionary.hpp"
-
 #include <cmath>
-#include <random>
 
 namespace sph
 {
 
-SurfacePerturbation::SurfacePerturbation(const Dictionary& dict, scalar radius,
-                                         scalar length)
-:
-    length_(length),
-    baseRadius_(radius)
+std::unique_ptr<SurfacePerturbation> SurfacePerturbation::New
+(
+    const Dictionary& dict,
+    scalar radius,
+    scalar length
+)
 {
-    const std::string type = dict.getWord("type", {"mode", "random"});
-    const scalar amplitude = dict.getScalarInRange("amplitude", 0, 1);
-    if (type == "mode")
-    {
-        const int waves = dict.get<int>("waves");
-        if (waves < 1) dict.fail("waves", "expected a whole number of wavelengths >= 1");
-        const scalar phase = dict.getOrDefault<double>("phase", 0)*pi/180;
-        modes_.push_back({waves, amplitude, phase});
-    }
-    else
-    {
-        const int count = dict.get<int>("modes");
-        if (count < 1) dict.fail("modes", "expected the number of modes, >= 1");
-        const scalar eps = amplitude*std::sqrt(2.0/count);
-        // Raw 32-bit draws: std::mt19937's sequence is fixed by the standard,
-        // the distributions' mapping of it is not.
-        std::mt19937 draw(static_cast<std::mt19937::result_type>(
-            dict.getOrDefault<long>("seed", 1)));
-        for (int n = 1; n <= count; ++n)
-        {
-            const scalar phase = 2*pi*(scalar(draw())/4294967296.0);
-            modes_.push_back({n, eps, phase});
-        }
-    }
+    return Selection::New(dict, {"type", "surface perturbation", ""}, dict, radius, length);
+}
 
+SurfacePerturbation::SurfacePerturbation
+(
+    const Dictionary& dict,
+    scalar radius,
+    scalar length,
+    std::vector<Mode> modes
+)
+:
+    modes_(std::move(modes)),
+    length_(length)
+{
     scalar sum = 0, sumSquares = 0;
     for (const Mode& m : modes_)
     {

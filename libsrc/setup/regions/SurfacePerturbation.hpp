@@ -42,21 +42,35 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/primitives/types.hpp"
+#include "core/selection/RunTimeSelection.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace sph
 {
 
-class Dictionary;
-
 class SurfacePerturbation
 {
 public:
-    //- Reads the entries above; `length` is the cylinder's L, `radius`
-    //  its volume-equivalent R. Throws IOError on a bad entry.
-    SurfacePerturbation(const Dictionary& dict, scalar radius, scalar length);
+    struct Mode
+    {
+        int waves;              // n
+        scalar amplitude;       // eps_n
+        scalar phase;           // phi_n [rad]
+    };
+
+    //- The table of perturbation types (mode, random: one .cpp each);
+    //  their constructors take the dictionary, the cylinder's
+    //  volume-equivalent radius R and its length L.
+    using Selection = RunTimeSelection<SurfacePerturbation, const Dictionary&, scalar, scalar>;
+
+    //- The perturbation of a `surfacePerturbation` sub-dictionary. Throws
+    //  IOError on a bad entry.
+    static std::unique_ptr<SurfacePerturbation> New(const Dictionary& dict, scalar radius,
+                                                    scalar length);
+
+    virtual ~SurfacePerturbation() = default;
 
     //- r(s); s need not lie in [0, L].
     scalar radius(scalar s) const;
@@ -67,13 +81,13 @@ public:
     //- R0, the radius the perturbation multiplies.
     scalar baseRadius() const { return baseRadius_; }
 
-    struct Mode
-    {
-        int waves;              // n
-        scalar amplitude;       // eps_n
-        scalar phase;           // phi_n [rad]
-    };
     const std::vector<Mode>& modes() const { return modes_; }
+
+protected:
+    //- The modes a type chose, checked (the radius stays positive; the
+    //  amplitude's entry is blamed), and R0 from them.
+    SurfacePerturbation(const Dictionary& dict, scalar radius, scalar length,
+                        std::vector<Mode> modes);
 
 private:
     std::vector<Mode> modes_;

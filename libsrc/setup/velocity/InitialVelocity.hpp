@@ -46,35 +46,31 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/primitives/types.hpp"
+#include "core/selection/RunTimeSelection.hpp"
+
+#include <memory>
 
 namespace sph
 {
 
-class Dictionary;
-
 class InitialVelocity
 {
 public:
-    //- Zero everywhere (a region without a velocity entry).
-    InitialVelocity() = default;
+    //- The table of velocity types (one .cpp each in setup/velocity).
+    using Selection = RunTimeSelection<InitialVelocity, const Dictionary&>;
 
-    //- Read the velocity sub-dictionary.
-    explicit InitialVelocity(const Dictionary& dict);
+    //- The velocity of a region's `velocity` sub-dictionary.
+    static std::unique_ptr<InitialVelocity> New(const Dictionary& dict);
 
-    Vector3 operator()(const Vector3& x) const;
+    //- Zero everywhere: a region without a velocity entry.
+    static std::unique_ptr<InitialVelocity> zero();
 
-    //- Angular velocity vector [rad/s]; zero for uniform.
-    const Vector3& omega() const { return omega_; }
+    virtual ~InitialVelocity() = default;
 
-private:
-    Vector3 uniform_ = Vector3::Zero();
-    Vector3 omega_ = Vector3::Zero();
-    Vector3 centre_ = Vector3::Zero();
-    Vector3 axis_ = Vector3::UnitZ();
-    scalar radialVelocity_ = 0;
-    scalar axialVelocity_ = 0;
-    scalar strainRate_ = 0;
+    virtual Vector3 operator()(const Vector3& x) const = 0;
+
+    //- Angular velocity vector [rad/s]; zero for a velocity without rotation.
+    virtual Vector3 omega() const { return Vector3::Zero(); }
 };
 
 } // namespace sph

@@ -1,0 +1,116 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Run-time selection of models by a type word, as OpenFOAM's
+    addToRunTimeSelectionTable: every family of models (regions, solid
+    motions, sinks, ...) has one table of constructors keyed by the word
+    that names the model in a dictionary. A model registers itself in its
+    own .cpp with a static `Add` object, so a new model is one new file and
+    touches nothing else; `New` reads the word and, on an unknown one,
+    fails at the keyword's file and line with the list of valid words.
+
+    The constructors take the arguments Args... of the family (usually the
+    model's dictionary first). A library whose models register themselves
+    this way must be linked as an OBJECT library: from a static archive the
+    linker drops object files nothing references, and the models with them.
+
+Usage
+    \verbatim
+    // In the base's header: the family's table.
+    class SolidMotion
+    {
+    public:
+        using Selection = RunTimeSelection<SolidMotion, const Dictionary&>;
+        ...
+    };
+
+    // In RigidRotation.cpp:
+    const SolidMotion::Selection::Add<RigidRotation> addRigidRotation;
+
+    // Where the model is needed:
+    auto motion = SolidMotion::Selection::New(dict, {"type", "solid motion", "ownVelocity"}, dict);
+    \endverbatim
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "core/dictionary/Dictionary.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sph
+{
+
+template<class Base, class... Args>
+class RunTimeSelection
+{
+public:
+    using Constructor = std::unique_ptr<Base> (*)(Args...);
+
+    //- Registers Type under Type::typeName (or the word given) at static
+    //  initialisation.
+    template<class Type>
+    struct Add
+    {
+        explicit Add(const std::string& word = Type::typeName)
+        {
+            table()[word] = [](Args... args) -> std::unique_ptr<Base>
+            {
+                return std::make_unique<Type>(std::forward<Args>(args)...);
+            };
+        }
+    };
+
+    //- Where the type word is: dict's `keyword` entry, or deflt when the
+    //  entry is absent and deflt is not empty; family names the kind of
+    //  model in the error on an unknown word.
+    struct Key
+    {
+        std::string keyword = "type";
+        std::string family;
+        std::string deflt;
+    };
+
+    //- The model named at key, constructed from args.
+    static std::unique_ptr<Base> New(const Dictionary& dict, const Key& key, Args... args)
+    {
+        return constructor(dict, key)(std::forward<Args>(args)...);
+    }
+
+    //- The constructor New would call.
+    static Constructor constructor(const Dictionary& dict, const Key& key)
+    {
+        const std::string word = key.deflt.empty() || dict.found(key.keyword)
+            ? dict.get<std::string>(key.keyword) : key.deflt;
+        const auto found = table().find(word);
+        if (found == table().end())
+        {
+            std::string valid;
+            for (const std::string& w : words()) valid += " " + w;
+            dict.fail(key.keyword,
+                      "unknown " + key.family + " type '" + word + "'; valid types:" + valid);
+        }
+        return found->second;
+    }
+
+    //- The registered words, sorted.
+    static std::vector<std::string> words()
+    {
+        std::vector<std::string> result;
+        for (const auto& entry : table()) result.push_back(entry.first);
+        return result;
+    }
+
+private:
+    static std::map<std::string, Constructor>& table()
+    {
+        // Function-local, so that it exists before the first registration
+        // whatever the order of static initialisation.
+        static std::map<std::string, Constructor> constructors;
+        return constructors;
+    }
+};
+
+} // namespace sph
