@@ -41,7 +41,7 @@ TEST(Periodic, ghostsGiveEveryParticleAFullSupport)
     SphSolver solver(cloud, d.sphSchemes(), d.sphSolution(), d.transportProperties(),
                      d.gravity(), d.sphProperties());
     solver.step(1e-12);
-    EXPECT_GT(solver.halo().nGhosts(), cloud.size());
+    EXPECT_GT(solver.nGhosts(), cloud.size());
 
     const double full = solver.corrector().mass()*latticeKernelSum(solver.kernel(), d.l0);
     for (std::size_t i = 0; i < cloud.size(); ++i)

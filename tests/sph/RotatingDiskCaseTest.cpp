@@ -73,7 +73,7 @@ void writeCase(const fs::path& dir, bool surfaceTension = false)
         " periodic { sides { transformType rotational; rotationAxis (0 0 1);"
         " rotationCentre (0 0 0); rotationAngle 30; } }"
         " solidMotion { type rigidRotation; rotationAxis (0 0 1); rpm 2500; }"
-        " inflow { centre (0 0 0); axis (0 0 1); radialRange (0.029 0.031);"
+        " inflow { type annularSector; centre (0 0 0); axis (0 0 1); radialRange (0.029 0.031);"
         " angleRange (0 30); axialRange (0 0.002); radialVelocity 1.0; rpm 2500; }"
         " sinks { rim { type beyondRadius; centre (0 0 0); axis (0 0 1); radius 0.037; } }");
 

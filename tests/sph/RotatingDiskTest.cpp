@@ -3,8 +3,8 @@
 // sinks, and the particle ledger.
 
 #include "core/error/error.hpp"
-#include "sph/boundaries/Inflow.hpp"
-#include "sph/boundaries/Sinks.hpp"
+#include "sph/boundaries/AnnularSectorInflow.hpp"
+#include "sph/boundaries/Sink.hpp"
 #include "sph/solver/SphSolver.hpp"
 #include "solverTestTools.hpp"
 
@@ -198,7 +198,7 @@ namespace
 
 const char* const paperInflow =
     "particleSpacing 1e-4;"
-    "inflow { centre (0 0 0); axis (0 0 1); radialRange (0.0306 0.031);"
+    "inflow { type annularSector; centre (0 0 0); axis (0 0 1); radialRange (0.0306 0.031);"
     " angleRange (0 9); axialRange (0 0.0004); radialVelocity 1.0; rpm 2500; }"
     "sinks { edge { type beyondRadius; centre (0 0 0); axis (0 0 1); radius 0.031; } }";
 
@@ -213,9 +213,9 @@ TEST(RotatingDisk, inflowCreatesTheSpecifiedFluxOnTheSetupLattice)
     // 400 um, over 120 ring periods at a step that does not divide one.
     const Dictionary props = Dictionary::fromString(paperInflow, "sphProperties");
     const double l0 = 1e-4;
-    const Inflow inflow(props, l0);
-    Sinks sinks(props);
-    ASSERT_TRUE(inflow.active());
+    const std::vector<Vector3> noPositions;
+    AnnularSectorInflow inflow(props.subDict("inflow"), {props, noPositions, l0, 998.2, 0});
+    const std::unique_ptr<Sink> sink = Sink::New("edge", props.subDict("sinks").subDict("edge"));
     EXPECT_EQ(inflow.ringCount(), 48);
     EXPECT_EQ(inflow.layerCount(), 4);
     EXPECT_NEAR(inflow.innerRadius(), 0.03065, 1e-12);
@@ -242,9 +242,11 @@ TEST(RotatingDisk, inflowCreatesTheSpecifiedFluxOnTheSetupLattice)
         }
         inflow.move(cloud.positions.data(), cloud.U.data(), idx.data(), idx.size(), dt);
         t += dt;
-        inflow.convert(cloud);
-        removed += long(sinks.remove(cloud));
-        created += long(inflow.create(cloud, t, 998.2));
+        ParticleChanges changes;
+        inflow.changeParticles(cloud, t, changes);
+        sink->changeParticles(cloud, t, changes);
+        created += long(changes.created);
+        removed += long(changes.removed);
         ASSERT_EQ(initial + created - removed, long(cloud.size()));
     }
     const double expected = Q*t/(l0*l0*l0);
@@ -293,7 +295,6 @@ TEST(RotatingDisk, sinkRegionsRemoveOnlyFluidInside)
         " r { type beyondRadius; centre (0 0 0); axis (0 0 1); radius 10; } }",
         "sphProperties"
     );
-    Sinks sinks(props);
     ParticleCloud cloud;
     cloud.push_back(Vector3(0.5, 0.5, 0.5), Vector3::Zero(), 1, ParticleKind::fluid);   // box
     cloud.push_back(Vector3(0.5, 0.5, 0.5), Vector3::Zero(), 1, ParticleKind::solid);   // kept
@@ -302,10 +303,16 @@ TEST(RotatingDisk, sinkRegionsRemoveOnlyFluidInside)
     cloud.push_back(Vector3(0, 11, 100), Vector3::Zero(), 1, ParticleKind::fluid);      // radius
     cloud.push_back(Vector3(0, 11, 100), Vector3::Zero(), 1, ParticleKind::inflow);     // kept
     cloud.push_back(Vector3(-1.5, 0, 0), Vector3::Zero(), 1, ParticleKind::fluid);      // kept
-    EXPECT_EQ(sinks.remove(cloud), 3u);
+    ParticleChanges changes;
+    const Dictionary& sinks = props.subDict("sinks");
+    for (const std::string& name : sinks.keys())
+    {
+        Sink::New(name, sinks.subDict(name))->changeParticles(cloud, 0, changes);
+    }
+    EXPECT_EQ(changes.removed, 3u);
     ASSERT_EQ(cloud.size(), 4u);
     EXPECT_EQ(cloud.origId, (std::vector<label>{1, 3, 5, 6}));
 
     const Dictionary bad = Dictionary::fromString("sinks { x { type sphere; } }", "sphProperties");
-    EXPECT_THROW(Sinks{bad}, IOError);
+    EXPECT_THROW(Sink::New("x", bad.subDict("sinks").subDict("x")), IOError);
 }

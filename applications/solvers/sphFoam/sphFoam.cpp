@@ -24,6 +24,7 @@ Usage
     (SphSolver.hpp) and <start time>/lagrangian/particles.
 \*---------------------------------------------------------------------------*/
 
+#include "core/primitives/vectorText.hpp"
 #include "core/app/Application.hpp"
 #include "core/dictionary/Dictionary.hpp"
 #include "core/io/FieldIO.hpp"
@@ -68,14 +69,6 @@ void writeTime
     writer.commit();
 }
 
-//- "(x y z)", as in a dictionary.
-std::string vectorText(const sph::Vector3& v)
-{
-    std::ostringstream os;
-    os << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
-    return os.str();
-}
-
 void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
 {
     const sph::DensityCorrector& c = solver.corrector();
@@ -87,7 +80,7 @@ void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
         << ": h = " << sph::kernelH(solver.kernel())
         << ", support = " << sph::kernelSupport(solver.kernel()) << "\n"
         << "l0 = " << solver.l0() << ", rho0 = " << solver.rho0() << ", nu = " << solver.nu()
-        << ", g = " << vectorText(solver.g());
+        << ", g = " << sph::vectorText(solver.g());
     if (solver.gravityRampTime() > 0)
     {
         std::cout << ", ramped up over " << solver.gravityRampTime() << " s";
@@ -115,34 +108,9 @@ void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
     {
         std::cout << "Surface tension: off\n";
     }
-    for (const sph::PeriodicPair& p : solver.halo().pairs())
+    for (const std::unique_ptr<sph::BoundaryModel>& b : solver.boundaries())
     {
-        if (p.rotational)
-        {
-            std::cout << "Periodic pair " << p.name << ": rotational, " << p.angle*180/sph::pi
-                      << " deg about " << vectorText(p.axis) << " through "
-                      << vectorText(p.centre) << "; particles must stay "
-                      << solver.halo().minRadius() << " m from the axis\n";
-        }
-        else
-        {
-            std::cout << "Periodic pair " << p.name << ": side A at " << vectorText(p.sideA.point)
-                      << ", separation " << vectorText(p.forward.t) << "\n";
-        }
-    }
-    const sph::Inflow& in = solver.inflow();
-    if (in.active())
-    {
-        std::cout << "Inflow: rings of " << in.ringCount() << " x " << in.layerCount()
-                  << " particles created at r = " << in.innerRadius() << " every "
-                  << in.ringSpacing()/solver.l0() << " l0, fluid beyond r = " << in.outerRadius()
-                  << "; flux Q = " << in.volumeFlux() << " m^3/s, Q/l0^3 = "
-                  << in.volumeFlux()/std::pow(solver.l0(), 3) << " particles/s, created "
-                  << in.creationRate() << " particles/s\n";
-    }
-    for (const sph::Sinks::Region& r : solver.sinks().regions())
-    {
-        std::cout << "Sink " << r.name << "\n";
+        b->report(std::cout);
     }
 }
 
@@ -203,7 +171,7 @@ void run(sph::Application& app)
         std::cout << "\n";
     }
     std::optional<sph::ParticleAccounting> ledger;
-    if (solver.inflow().active() || solver.sinks().active())
+    if (solver.changesParticles())
     {
         ledger.emplace(caseDir, runTime.startTimeName(), cloud, solver.corrector().mass());
     }

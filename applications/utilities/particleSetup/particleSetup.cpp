@@ -28,6 +28,7 @@ Usage
         reads system/sphSolution and constant/g too
 \*---------------------------------------------------------------------------*/
 
+#include "core/primitives/vectorText.hpp"
 #include "core/app/Application.hpp"
 #include "core/dictionary/Dictionary.hpp"
 #include "core/io/BoxMesh.hpp"
@@ -50,14 +51,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-
-//- "(x y z)", as in a dictionary.
-std::string vectorText(const sph::Vector3& v)
-{
-    std::ostringstream os;
-    os << '(' << v.x() << ' ' << v.y() << ' ' << v.z() << ')';
-    return os.str();
-}
 
 //- The box for constant/polyMesh.
 std::pair<sph::Vector3, sph::Vector3> meshBox
@@ -142,8 +135,8 @@ void run(sph::Application& app)
 
     const auto [lo, hi] = meshBox(sphProperties, cloud, setup.spacing());
     sph::writeBoxMesh(caseDir, lo, hi);
-    std::cout << "Wrote constant/polyMesh: box " << vectorText(lo) << " "
-              << vectorText(hi) << "\n";
+    std::cout << "Wrote constant/polyMesh: box " << sph::vectorText(lo) << " "
+              << sph::vectorText(hi) << "\n";
 
     const fs::path foamFile = caseDir/(app.caseName() + ".foam");
     if (!fs::exists(foamFile))

@@ -87,10 +87,8 @@ public:
         const auto found = table().find(word);
         if (found == table().end())
         {
-            std::string valid;
-            for (const std::string& w : words()) valid += " " + w;
             dict.fail(key.keyword,
-                      "unknown " + key.family + " type '" + word + "'; valid types:" + valid);
+                      "unknown " + key.family + " type '" + word + "'; valid types: " + wordList());
         }
         return found->second;
     }
@@ -101,6 +99,14 @@ public:
         std::vector<std::string> result;
         for (const auto& entry : table()) result.push_back(entry.first);
         return result;
+    }
+
+    //- The registered words, sorted, separated by blanks.
+    static std::string wordList()
+    {
+        std::string list;
+        for (const auto& entry : table()) list += (list.empty() ? "" : " ") + entry.first;
+        return list;
     }
 
 private:

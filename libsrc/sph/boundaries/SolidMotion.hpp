@@ -1,6 +1,8 @@
 /*---------------------------------------------------------------------------*\
 Description
-    How the solid (wall) particles move. They are not moved by the density
+    How the solid (wall) particles move: a family of boundary models
+    (BoundaryModel.hpp) chosen by the `type` word, one .cpp each. The
+    walls are not moved by the density
     corrections: walls follow their prescribed motion, and their velocity
     is the wall velocity seen by the viscosity (no-slip).
 
@@ -28,43 +30,21 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/dictionary/Dictionary.hpp"
-#include "core/primitives/types.hpp"
-
-#include <cstdint>
-#include <vector>
+#include "sph/boundaries/BoundaryModel.hpp"
 
 namespace sph
 {
 
-class SolidMotion
+class SolidMotion : public BoundaryModel
 {
 public:
-    enum class Type { fixed, ownVelocity, rigidRotation };
+    using Selection = RunTimeSelection<SolidMotion, const Dictionary&>;
 
-    //- ownVelocity.
-    SolidMotion() = default;
-    //- From sphProperties' optional `solidMotion` dictionary.
-    explicit SolidMotion(const Dictionary& sphProperties);
+    //- The motion of sphProperties' `solidMotion` dictionary; ownVelocity
+    //  without one.
+    static std::unique_ptr<SolidMotion> New(const Dictionary& sphProperties);
 
-    Type type() const { return type_; }
-    //- Angular velocity vector [rad/s] (rigidRotation).
-    const Vector3& omega() const { return omega_; }
-
-    //- Set the velocities of the solid particles listed in `solids` to the
-    //  wall velocity at their current positions (no change for
-    //  ownVelocity).
-    void setVelocities(const std::vector<Vector3>& x, std::vector<Vector3>& u,
-                       const std::vector<std::uint32_t>& solids) const;
-
-    //- Advance the listed solid particles by dt and set their velocities.
-    void move(std::vector<Vector3>& x, std::vector<Vector3>& u,
-              const std::vector<std::uint32_t>& solids, scalar dt) const;
-
-private:
-    Type type_ = Type::ownVelocity;
-    Vector3 omega_ = Vector3::Zero();
-    Vector3 centre_ = Vector3::Zero();
+    std::optional<ParticleKind> moves() const override { return ParticleKind::solid; }
 };
 
 } // namespace sph

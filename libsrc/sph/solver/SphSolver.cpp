@@ -125,14 +125,13 @@ SphSolver::SphSolver
     corrector_(sphSolution, kernel_, l0_, rho0_),
     forces_(g.get<Vector3>("value"), nu_, corrector_.mass()/rho0_, kernel_, l0_,
             sphSchemes.findDict("viscosity")),
-    solidMotion_(sphProperties),
-    halo_
+    boundaries_
     (
-        readPeriodicPairs(sphProperties, cloud.positions, l0_),
-        support_*(1 + readSkin(sphSchemes))
+        readBoundaries
+        ({
+            sphProperties, cloud.positions, l0_, rho0_, support_*(1 + readSkin(sphSchemes))
+        })
     ),
-    inflow_(sphProperties, l0_),
-    sinks_(sphProperties),
     fluidLists_(readSkin(sphSchemes)),
     solidLists_(readSkin(sphSchemes))
 {
@@ -158,21 +157,79 @@ SphSolver::SphSolver
     tension_ = SurfaceTensionSettings::read(transportProperties, sphSchemes, kernel_, l0_);
     forces_.setSurfaceTension(tension_, rho0_, l0_, kernel_);
 
-    // The walls' velocities are those of their motion from the start.
-    solids_.clear();
-    for (std::size_t i = 0; i < cloud_.size(); ++i)
+    for (const std::unique_ptr<BoundaryModel>& b : boundaries_)
     {
-        if (cloud_.kind[i] == ParticleKind::solid) solids_.push_back(std::uint32_t(i));
+        if (PeriodicHalo* ghosts = b->ghosts())
+        {
+            if (halo_) throw Error("only one boundary model may make periodic copies");
+            halo_ = ghosts;
+        }
+        if (const std::optional<ParticleKind> kind = b->moves())
+        {
+            const BoundaryModel*& mover = movers_[std::size_t(*kind)];
+            if (mover) throw Error("two boundary models move the same kind of particle");
+            mover = b.get();
+        }
+        if (b->changesParticles()) changers_.push_back(b.get());
     }
-    solidMotion_.setVelocities(cloud_.positions, cloud_.U, solids_);
+
+    // Walls and inflow have the velocities of their motion from the start.
+    std::vector<std::uint32_t> idx;
+    for (const ParticleKind kind : {ParticleKind::solid, ParticleKind::inflow})
+    {
+        const BoundaryModel* mover = movers_[std::size_t(kind)];
+        if (!mover) continue;
+        idx.clear();
+        for (std::size_t i = 0; i < cloud_.size(); ++i)
+        {
+            if (cloud_.kind[i] == kind) idx.push_back(std::uint32_t(i));
+        }
+        mover->start(cloud_.positions.data(), cloud_.U.data(), idx.data(), idx.size());
+    }
+}
+
+
+const std::uint32_t* SphSolver::ghostSources() const
+{
+    return halo_ ? halo_->sources().data() : nullptr;
+}
+
+
+template<class T>
+void SphSolver::updateGhostScalars(T* s) const
+{
+    if (halo_) halo_->refreshScalars(s, cloud_.size());
+}
+
+
+void SphSolver::movePrescribed
+(
+    ParticleKind k,
+    const std::uint32_t* idx,
+    std::size_t n,
+    scalar dt
+)
+{
+    Vector3* x = x_.data();
+    Vector3* u = u_.data();
+    if (const BoundaryModel* mover = movers_[std::size_t(k)])
+    {
+        mover->move(x, u, idx, n, dt);
+        return;
+    }
+    #pragma omp parallel for schedule(static)
+    for (std::size_t t = 0; t < n; ++t)
+    {
+        x[idx[t]] += u[idx[t]]*dt;
+    }
 }
 
 
 void SphSolver::updateGhosts(std::vector<Vector3>& f, bool asPoints)
 {
-    if (halo_.active())
+    if (halo_)
     {
-        halo_.refreshVectors(f.data(), cloud_.size(), asPoints);
+        halo_->refreshVectors(f.data(), cloud_.size(), asPoints);
     }
 }
 
@@ -181,9 +238,9 @@ void SphSolver::rebuild()
 {
     const std::size_t n = cloud_.size();
 
-    if (halo_.active())
+    if (halo_)
     {
-        halo_.wrap(cloud_.positions.data(), cloud_.U.data(), n);
+        halo_->wrap(cloud_.positions.data(), cloud_.U.data(), n);
     }
 
     fluidLists_.sortOrder(cloud_.positions, fluidLists_.cellSize(support_), order_);
@@ -202,8 +259,8 @@ void SphSolver::rebuild()
         if (cloud_.kind[i] == ParticleKind::inflow) fluidTargets_.push_back(std::uint32_t(i));
     }
 
-    halo_.build(cloud_.positions.data(), n);
-    const std::size_t nAll = n + halo_.nGhosts();
+    if (halo_) halo_->build(cloud_.positions.data(), n);
+    const std::size_t nAll = n + nGhosts();
     x_.resize(nAll);
     u_.resize(nAll);
     rho_.resize(nAll);
@@ -227,14 +284,14 @@ void SphSolver::rebuild()
             attraction_[i] = cloud_.kind[i] == ParticleKind::solid
                 ? SurfaceTension_KanayaWetting::solidWeight(w) : scalar(1);
         }
-        if (halo_.active()) halo_.refreshScalars(attraction_.data(), n);
+        updateGhostScalars(attraction_.data());
         forces_.setAttractionWeights(attraction_.data());
     }
 
     // The solid particles some fluid or inflow particle can see (through a
     // ghost: its source).
     seen_.assign(n, 0);
-    const std::vector<std::uint32_t>& sources = halo_.sources();
+    const std::uint32_t* sources = ghostSources();
     const std::size_t nTargets = fluidTargets_.size();
     #pragma omp parallel for schedule(static)
     for (std::size_t t = 0; t < nTargets; ++t)
@@ -274,7 +331,7 @@ void SphSolver::checkWallThickness() const
     // is outside anyway. The depth looks into the skin too: at h = l0 the
     // second layer lies exactly on the support radius.
     const std::size_t n = cloud_.size();
-    const std::vector<std::uint32_t>& sources = halo_.sources();
+    const std::uint32_t* sources = ghostSources();
     const scalar support2 = support_*support_;
     std::size_t thin = 0;
     scalar worstDepth = support_;
@@ -394,10 +451,7 @@ void SphSolver::densityAndPressure()
     corrector_.pressureTerm(fluidLists_, 0, nTargets, compressionOnly, rho_.data(), P_.data());
     // Walls push, never pull (see DensityCorrector.hpp).
     corrector_.pressureTerm(solidLists_, 0, visibleSolids_.size(), true, rho_.data(), P_.data());
-    if (halo_.active())
-    {
-        halo_.refreshScalars(P_.data(), cloud_.size());
-    }
+    updateGhostScalars(P_.data());
 
     // The error the corrector acts on.
     std::tie(stats_.maxDensityError, stats_.meanDensityError) = densityErrors(rho_.data());
@@ -439,7 +493,7 @@ void SphSolver::step(scalar dt)
         {
             copyIn();
             updateGhosts(x_, true);
-            if (!fluidLists_.valid(x_.data(), n + halo_.nGhosts()))
+            if (!fluidLists_.valid(x_.data(), n + nGhosts()))
             {
                 rebuild();
             }
@@ -459,7 +513,7 @@ void SphSolver::step(scalar dt)
         if (forces_.needsSurfaceWeights())
         {
             forces_.surfaceWeights(kernel_, fluidLists_, nTargets, x, attraction_.data());
-            if (halo_.active()) halo_.refreshScalars(attraction_.data(), n);
+            updateGhostScalars(attraction_.data());
         }
         forces_.accelerations(kernel_, fluidLists_, nFluid, x, u, acc_.data());
         const Vector3* acc = acc_.data();
@@ -471,20 +525,11 @@ void SphSolver::step(scalar dt)
         }
     }
 
-    // 2. Predictor: fluid with its velocity, inflow with its own or along
-    // the buffer's path, walls by their motion.
-    const std::size_t nMoved = inflow_.active() ? nFluid : nTargets;
-    #pragma omp parallel for schedule(static)
-    for (std::size_t t = 0; t < nMoved; ++t)
-    {
-        const std::uint32_t a = targets[t];
-        x[a] += u[a]*dt;
-    }
-    if (inflow_.active())
-    {
-        inflow_.move(x, u, targets + nFluid, nTargets - nFluid, dt);
-    }
-    solidMotion_.move(x_, u_, solids_, dt);
+    // 2. Predictor: fluid with its velocity, inflow and walls on their
+    // boundaries' paths.
+    movePrescribed(ParticleKind::fluid, targets, nFluid, dt);
+    movePrescribed(ParticleKind::inflow, targets + nFluid, nTargets - nFluid, dt);
+    movePrescribed(ParticleKind::solid, solids_.data(), solids_.size(), dt);
 
     // 3. Density corrections.
     const scalar invDt = 1/dt;
@@ -540,21 +585,9 @@ void SphSolver::step(scalar dt)
 SphSolver::ParticleChanges SphSolver::changeParticles(scalar t)
 {
     ParticleChanges changes;
-    if (!inflow_.active() && !sinks_.active())
+    for (BoundaryModel* b : changers_)
     {
-        return changes;
-    }
-    if (inflow_.active())
-    {
-        changes.converted = inflow_.convert(cloud_);
-    }
-    if (sinks_.active())
-    {
-        changes.removed = sinks_.remove(cloud_);
-    }
-    if (inflow_.active())
-    {
-        changes.created = inflow_.create(cloud_, t, rho0_);
+        b->changeParticles(cloud_, t, changes);
     }
     if (changes.converted || changes.removed || changes.created)
     {
@@ -578,7 +611,7 @@ SphSolver::Relaxation SphSolver::relaxInitialState()
     for (int k = 0; k <= corrector_.initialCorrectors(); ++k)
     {
         updateGhosts(x_, true);
-        if (!fluidLists_.valid(x_.data(), n + halo_.nGhosts()))
+        if (!fluidLists_.valid(x_.data(), n + nGhosts()))
         {
             std::copy(x_.begin(), x_.begin() + n, cloud_.positions.begin());
             rebuild();

@@ -58,10 +58,8 @@ Usage
 #include "core/dictionary/Dictionary.hpp"
 #include "core/fields/ParticleCloud.hpp"
 #include "core/time/Profiler.hpp"
-#include "sph/boundaries/Inflow.hpp"
+#include "sph/boundaries/BoundaryModel.hpp"
 #include "sph/boundaries/PeriodicHalo.hpp"
-#include "sph/boundaries/Sinks.hpp"
-#include "sph/boundaries/SolidMotion.hpp"
 #include "sph/forces/ExplicitForces.hpp"
 #include "sph/forces/SurfaceTensionSettings.hpp"
 #include "sph/kernels/Kernel.hpp"
@@ -94,13 +92,7 @@ public:
         int corrections = 0;
     };
 
-    //- What changeParticles() did.
-    struct ParticleChanges
-    {
-        std::size_t created = 0;        // inflow particles made
-        std::size_t removed = 0;        // fluid particles taken out by sinks
-        std::size_t converted = 0;      // inflow particles become fluid
-    };
+    using ParticleChanges = sph::ParticleChanges;
 
     //- The cloud is the state; it must outlive the solver. profiler, if
     //  given, is charged with the phases of each step.
@@ -169,9 +161,12 @@ public:
     const ExplicitForces& forces() const { return forces_; }
     const Vector3& g() const { return forces_.g(); }
     const DensityCorrector& corrector() const { return corrector_; }
-    const PeriodicHalo& halo() const { return halo_; }
-    const Inflow& inflow() const { return inflow_; }
-    const Sinks& sinks() const { return sinks_; }
+    //- The boundary models of sphProperties (BoundaryModel.hpp).
+    const BoundaryModels& boundaries() const { return boundaries_; }
+    //- Whether some boundary creates or removes particles (inflow, sinks).
+    bool changesParticles() const { return !changers_.empty(); }
+    //- Periodic copies at the last neighbour-list build.
+    std::size_t nGhosts() const { return halo_ ? halo_->nGhosts() : 0; }
     //- Neighbour lists of the fluid and inflow particles.
     const NeighbourList& fluidLists() const { return fluidLists_; }
     std::size_t nRebuilds() const { return fluidLists_.nBuilds(); }
@@ -193,10 +188,10 @@ private:
     scalar capillaryFactor_;    // of the capillary time-step limit
     DensityCorrector corrector_;
     ExplicitForces forces_;
-    SolidMotion solidMotion_;
-    PeriodicHalo halo_;
-    Inflow inflow_;
-    Sinks sinks_;
+    BoundaryModels boundaries_;
+    PeriodicHalo* halo_ = nullptr;                  // the periodic copies, if any
+    std::array<const BoundaryModel*, 3> movers_{};  // by ParticleKind: prescribed paths
+    std::vector<BoundaryModel*> changers_;          // those that change particles
     NeighbourList fluidLists_;
     NeighbourList solidLists_;
     bool built_ = false;
@@ -232,6 +227,12 @@ private:
     void copyIn();
     void copyOut();
     void updateGhosts(std::vector<Vector3>& f, bool asPoints);
+    template<class T> void updateGhostScalars(T* s) const;
+    //- Move particles idx[0..n) of kind k by dt: on their boundary's path,
+    //  or with their own velocity.
+    void movePrescribed(ParticleKind k, const std::uint32_t* idx, std::size_t n, scalar dt);
+    //- The ghosts' sources, or nullptr without periodic sides.
+    const std::uint32_t* ghostSources() const;
     void densityAndPressure();
     //- Max and mean density error over the fluid particles from rho.
     std::pair<scalar, scalar> densityErrors(const scalar* rho) const;

@@ -1,4 +1,4 @@
-#include "sph/boundaries/Inflow.hpp"
+#include "sph/boundaries/AnnularSectorInflow.hpp"
 
 #include "core/dictionary/readEntries.hpp"
 
@@ -23,21 +23,18 @@ constexpr scalar indexTolerance = 1e-9;
 long firstIndex(scalar x) { return long(std::ceil(x - indexTolerance)); }
 long lastIndex(scalar x) { return long(std::floor(x + indexTolerance)); }
 
+
+const Inflow::Selection::Add<AnnularSectorInflow> addAnnularSectorInflow;
+
 } // namespace
 
 
-Inflow::Inflow(const Dictionary& sphProperties, scalar l0)
+AnnularSectorInflow::AnnularSectorInflow(const Dictionary& dict, const BoundaryContext& context)
 :
-    l0_(l0)
+    l0_(context.l0),
+    rho0_(context.rho0)
 {
-    const Dictionary* dictPtr = sphProperties.findDict("inflow");
-    if (!dictPtr)
-    {
-        return;
-    }
-    const Dictionary& dict = *dictPtr;
-    active_ = true;
-
+    const scalar l0 = l0_;
     centre_ = dict.get<Vector3>("centre");
     axis_ = readDirection(dict, "axis");
     Vector3 reference;
@@ -99,12 +96,7 @@ Inflow::Inflow(const Dictionary& sphProperties, scalar l0)
     {
         dict.fail("radialVelocity", "the inflow's radial velocity must be > 0 (outward)");
     }
-    const bool hasRpm = dict.found("rpm");
-    if (hasRpm == dict.found("omega"))
-    {
-        dict.fail("rpm", "give exactly one of 'rpm' and 'omega' [rad/s]");
-    }
-    omega_ = hasRpm ? dict.get<double>("rpm")*2*pi/60 : dict.get<double>("omega");
+    omega_ = readAngularSpeed(dict);
 
     nRing_ = std::max(1L, std::lround(rIn_*angleSpan_/l0));
     dr_ = scalar(nRing_)*scalar(layers_.size())*l0*l0*l0/(rOut_*angleSpan_*height_);
@@ -119,14 +111,14 @@ Inflow::Inflow(const Dictionary& sphProperties, scalar l0)
 }
 
 
-scalar Inflow::radius(const Vector3& x) const
+scalar AnnularSectorInflow::radius(const Vector3& x) const
 {
     const Vector3 d = x - centre_;
     return (d - d.dot(axis_)*axis_).norm();
 }
 
 
-void Inflow::move
+void AnnularSectorInflow::move
 (
     Vector3* x,
     Vector3* u,
@@ -158,7 +150,7 @@ void Inflow::move
 }
 
 
-std::size_t Inflow::convert(ParticleCloud& cloud) const
+std::size_t AnnularSectorInflow::convert(ParticleCloud& cloud) const
 {
     std::size_t converted = 0;
     const std::size_t n = cloud.size();
@@ -174,7 +166,7 @@ std::size_t Inflow::convert(ParticleCloud& cloud) const
 }
 
 
-std::size_t Inflow::create(ParticleCloud& cloud, scalar t, scalar rho0) const
+std::size_t AnnularSectorInflow::create(ParticleCloud& cloud, scalar t) const
 {
     scalar rLast = std::numeric_limits<scalar>::max();
     const std::size_t n = cloud.size();
@@ -205,7 +197,7 @@ std::size_t Inflow::create(ParticleCloud& cloud, scalar t, scalar rho0) const
                 const scalar theta = angleStart_ + (scalar(j) + 0.5)*step + omega_*t;
                 const Vector3 er = std::cos(theta)*e1_ + std::sin(theta)*e2_;
                 cloud.push_back(centre_ + z*axis_ + r*er,
-                                vr_*er + omega_*r*axis_.cross(er), rho0,
+                                vr_*er + omega_*r*axis_.cross(er), rho0_,
                                 ParticleKind::inflow);
                 ++created;
             }
@@ -216,15 +208,33 @@ std::size_t Inflow::create(ParticleCloud& cloud, scalar t, scalar rho0) const
 }
 
 
-scalar Inflow::volumeFlux() const
+scalar AnnularSectorInflow::volumeFlux() const
 {
     return vr_*rOut_*angleSpan_*height_;
 }
 
 
-scalar Inflow::creationRate() const
+scalar AnnularSectorInflow::creationRate() const
 {
     return scalar(nRing_)*scalar(layers_.size())*vr_/dr_;
+}
+
+
+void AnnularSectorInflow::changeParticles(ParticleCloud& cloud, scalar t, ParticleChanges& changes)
+{
+    changes.converted += convert(cloud);
+    changes.created += create(cloud, t);
+}
+
+
+void AnnularSectorInflow::report(std::ostream& os) const
+{
+    const scalar l03 = l0_*l0_*l0_;
+    os << "Inflow: rings of " << nRing_ << " x " << layers_.size()
+       << " particles created at r = " << rIn_ << " every " << dr_/l0_
+       << " l0, fluid beyond r = " << rOut_ << "; flux Q = " << volumeFlux()
+       << " m^3/s, Q/l0^3 = " << volumeFlux()/l03 << " particles/s, created "
+       << creationRate() << " particles/s\n";
 }
 
 } // namespace sph

@@ -1,7 +1,9 @@
 /*---------------------------------------------------------------------------*\
 Description
     Regions that remove the fluid particles entering them: liquid that has
-    flown far from the disk costs particles and tells nothing more.
+    flown far from the disk costs particles and tells nothing more. Each
+    region is a boundary model (BoundaryModel.hpp) chosen by its `type`
+    word, one .cpp each:
 
         box             inside the box min..max
         cylinderShell   distance from the axis in radialRange and axial
@@ -40,49 +42,40 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/dictionary/Dictionary.hpp"
-#include "core/fields/ParticleCloud.hpp"
+#include "sph/boundaries/BoundaryModel.hpp"
 
-#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace sph
 {
 
-class Sinks
+class Sink : public BoundaryModel
 {
 public:
-    struct Region
-    {
-        enum class Type { box, cylinderShell, beyondRadius };
-        std::string name;
-        Type type = Type::box;
-        Vector3 min = Vector3::Zero();      // box
-        Vector3 max = Vector3::Zero();
-        Vector3 centre = Vector3::Zero();   // cylinderShell, beyondRadius
-        Vector3 axis = Vector3::UnitZ();
-        scalar rMin = 0;
-        scalar rMax = 0;                    // beyondRadius: rMin = radius
-        scalar zMin = 0;
-        scalar zMax = 0;
+    //- Constructors take the region's name and dictionary.
+    using Selection = RunTimeSelection<Sink, const std::string&, const Dictionary&>;
 
-        bool contains(const Vector3& x) const;
-    };
+    //- The region `name` of sphProperties' `sinks` dictionary.
+    static std::unique_ptr<Sink> New(const std::string& name, const Dictionary& dict);
 
-    //- None.
-    Sinks() = default;
-    //- From sphProperties' optional `sinks` dictionary.
-    explicit Sinks(const Dictionary& sphProperties);
+    const std::string& name() const { return name_; }
 
-    bool active() const { return !regions_.empty(); }
-    const std::vector<Region>& regions() const { return regions_; }
+    //- Whether x is inside the region.
+    virtual bool contains(const Vector3& x) const = 0;
 
-    //- Remove the fluid particles inside a region; returns how many.
-    std::size_t remove(ParticleCloud& cloud);
+    bool changesParticles() const override { return true; }
+
+    //- Removes the fluid particles inside.
+    void changeParticles(ParticleCloud& cloud, scalar t, ParticleChanges& changes) override;
+
+    void report(std::ostream& os) const override;
+
+protected:
+    explicit Sink(const std::string& name) : name_(name) {}
 
 private:
-    std::vector<Region> regions_;
+    std::string name_;
     std::vector<bool> remove_;      // kept: erase() masks without allocating
 };
 
