@@ -247,6 +247,14 @@ TEST(RotatingDisk, inflowCreatesTheSpecifiedFluxOnTheSetupLattice)
         sink->changeParticles(cloud, t, changes);
         created += long(changes.created);
         removed += long(changes.removed);
+        // New rings lie inside the 9 degree sector, however far the disk
+        // has turned (they are appended, and sinks remove only fluid).
+        for (std::size_t i = cloud.size() - changes.created; i < cloud.size(); ++i)
+        {
+            const double theta = std::atan2(cloud.positions[i].y(), cloud.positions[i].x());
+            ASSERT_GE(theta, 0.0) << "t = " << t;
+            ASSERT_LE(theta, 9*pi/180) << "t = " << t;
+        }
         ASSERT_EQ(initial + created - removed, long(cloud.size()));
     }
     const double expected = Q*t/(l0*l0*l0);

@@ -194,7 +194,13 @@ std::size_t AnnularSectorInflow::create(ParticleCloud& cloud, scalar t) const
         {
             for (long j = 0; j < nRing_; ++j)
             {
-                const scalar theta = angleStart_ + (scalar(j) + 0.5)*step + omega_*t;
+                // The ring turns with the disk, but is made inside the
+                // buffer's sector: its periodic image when the sides are
+                // periodic, and never a particle the halo's wrap (one
+                // sector per rebuild) would have to bring back.
+                scalar phase = std::fmod((scalar(j) + 0.5)*step + omega_*t, angleSpan_);
+                if (phase < 0) phase += angleSpan_;
+                const scalar theta = angleStart_ + phase;
                 const Vector3 er = std::cos(theta)*e1_ + std::sin(theta)*e2_;
                 cloud.push_back(centre_ + z*axis_ + r*er,
                                 vr_*er + omega_*r*axis_.cross(er), rho0_,

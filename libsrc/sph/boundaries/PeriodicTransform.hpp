@@ -59,6 +59,7 @@ Usage
 #include "core/dictionary/Dictionary.hpp"
 #include "core/error/error.hpp"
 #include "core/primitives/types.hpp"
+#include "core/selection/RunTimeSelection.hpp"
 
 #include <Eigen/Core>
 
@@ -112,6 +113,16 @@ struct PeriodicSide
 
 struct PeriodicPair
 {
+    //- The pair types, chosen by transformType, one .cpp each
+    //  (TranslationalPair.cpp, RotationalPair.cpp): a type fills the
+    //  fields below from the pair's name, its dictionary, sphProperties,
+    //  the start positions and l0, and adds no fields of its own (pairs are
+    //  kept by value).
+    using Selection = RunTimeSelection<PeriodicPair, const std::string&, const Dictionary&,
+                                       const Dictionary&, const std::vector<Vector3>&, scalar>;
+
+    virtual ~PeriodicPair() = default;
+
     std::string name;
     //- Rotational pair: sides are half-planes through the axis.
     bool rotational = false;
