@@ -47,6 +47,8 @@ include(cmake/version.cmake)
 
 add_subdirectory(libsrc)
 add_subdirectory(applications)
+# After applications/: it installs their executables.
+include(cmake/install.cmake)
 
 option(SPH_BUILD_TESTS "Build the test suite" ON)
 if(SPH_BUILD_TESTS)
