@@ -28,6 +28,15 @@ endif()
 add_test(NAME RunFunctions.behaveAsAllrunScriptsExpect
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkRunFunctions ${PROJECT_SOURCE_DIR})
 
+# Installed as a package (cmake --install), a copy of a tutorial runs from
+# the user's own folder with nothing but the installed etc/bashrc sourced:
+# poiseuille's `Allrun -test`, the quickest tutorial variant.
+add_test(NAME Install.tutorialCopyRunsWithInstalledBashrc
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runInstalled
+        ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/installed)
+set_tests_properties(Install.tutorialCopyRunsWithInstalledBashrc
+    PROPERTIES TIMEOUT 300 ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")
+
 # Validation cases (each file registers the ctest cases of one tutorial).
 # Each long one states its COST, about its run time in seconds, so that a
 # fresh build's `ctest -j2`, which has no timings yet, starts the longest
