@@ -23,6 +23,7 @@
 #include <vtkXMLPolyDataReader.h>
 
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -197,6 +198,58 @@ TEST(LigamentCountCase, structureFieldsGoIntoTheTimeFolderAndTheVtp)
             ASSERT_EQ(sph::label(array->GetTuple1(i)), structure[std::size_t(i)]) << "point " << i;
         }
         EXPECT_NE(reader->GetOutput()->GetPointData()->GetArray("structureType"), nullptr);
+    }
+}
+
+TEST(LigamentCountCase, periodicCopiesInTheVtpCarryTheStructureTypeOfTheirSource)
+{
+    // renderParticles colours the window's copies by this array: each copy
+    // must show the class ligamentCount gave its computed particle.
+    SectorCase c;
+    writeTwoTimes(c);
+    ASSERT_EQ(runLigamentCount(c.dir.path()), 0)
+        << sph::test::readText(c.dir.path()/"log.ligamentCount");
+    const sph::ParticleCloud cloud =
+        sph::readCloudFields(sph::cloudPath(c.dir.path(), c.times[1]));
+    const auto& type = cloud.labelField("structureType");
+    const auto count = [&](sph::label t)
+    {
+        return std::size_t(std::count(type.begin(), type.end(), t));
+    };
+    EXPECT_EQ(count(1), 90u);                               // the ligament
+    EXPECT_EQ(count(2), c.dropParticles[0] + c.dropParticles[1] + c.dropParticles[2]);
+    EXPECT_GT(count(0), 0u);                                // the film
+    std::size_t solidOrInflow = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+    {
+        if (cloud.kind[i] != sph::ParticleKind::fluid) ++solidOrInflow;
+    }
+    EXPECT_EQ(count(-1), solidOrInflow);
+
+    sph::CaseVtkExport::Options opts;
+    opts.copies = sph::CaseVtkExport::Copies::fillAngle;
+    opts.fillAngle = 36;
+    sph::CaseVtkExport vtk(c.dir.path(), "sector", opts);
+    sph::TimeInstant t;
+    t.name = c.times[1];
+    t.value = 0.0024;
+    const auto written = vtk.write(t);
+    ASSERT_EQ(written.copies, 3);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(written.file.string().c_str());
+    reader->Update();
+    vtkPointData* data = reader->GetOutput()->GetPointData();
+    vtkDataArray* exported = data->GetArray("structureType");
+    vtkDataArray* copyIndex = data->GetArray("copyIndex");
+    ASSERT_NE(exported, nullptr);
+    ASSERT_NE(copyIndex, nullptr);
+    const vtkIdType n = vtkIdType(cloud.size());
+    ASSERT_EQ(exported->GetNumberOfTuples(), 4*n);
+    for (vtkIdType id = 0; id < 4*n; ++id)
+    {
+        ASSERT_EQ(copyIndex->GetTuple1(id), double(id/n)) << "point " << id;
+        ASSERT_EQ(sph::label(exported->GetTuple1(id)), type[std::size_t(id % n)])
+            << "point " << id << " (copy " << id/n << ")";
     }
 }
 
