@@ -54,7 +54,8 @@ def caseEntry(relPath, pattern):
     path = os.path.join(caseDir, relPath)
     if not os.path.isfile(path):
         return None
-    text = re.sub(r"//[^\n]*", "", open(path).read())
+    with open(path) as f:
+        text = re.sub(r"//[^\n]*", "", f.read())
     m = re.search(pattern, text, re.S)
     return float(m.group(1)) if m else None
 
