@@ -227,7 +227,7 @@ TEST(SurfaceTension, surfaceAttractionWeighsTheSurfaceLayerOnly)
     const auto index = [](int i, int j, int k) { return std::size_t((i*8 + j)*8 + k); };
     sph::ExplicitForces forces(Vector3::Zero(), 0, l0*l0*l0, wendland, l0, nullptr);
     sph::SurfaceTensionSettings s = tension();
-    s.model = sph::SurfaceTensionSettings::Model::surfaceAttraction;
+    s.model = "surfaceAttraction";
     forces.setSurfaceTension(s, rho0, l0, wendland);
     ASSERT_TRUE(forces.needsSurfaceWeights());
     ASSERT_TRUE(forces.needsAttractionWeights());

@@ -98,7 +98,7 @@ void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
     if (st.enabled())
     {
         std::cout << "Surface tension: sigma = " << st.sigma << ", "
-            << sph::SurfaceTensionSettings::modelName(st.model)
+            << st.model
             << ", c = " << st.coefficient << ", wettingFactor " << st.wetting
             << " (Young-Dupre cos theta " << st.youngDupreCosine() << ")"
             << ", capillary step limit " << solver.capillaryDeltaT() << " s (factor "

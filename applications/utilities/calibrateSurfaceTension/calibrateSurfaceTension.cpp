@@ -161,8 +161,7 @@ void writeCalibration
         os << ", from a set-up displaced by up to " << d.jitter << " l0 (seed 1)";
     }
     os << " after " << tries << " tries, surfaceTensionModel "
-       << sph::SurfaceTensionSettings::modelName(
-              sph::SurfaceTensionSettings::readModel(d.transportProperties))
+       << sph::SurfaceTensionSettings::readModel(d.transportProperties)
        << ".\n"
        << "// Solver settings: " << r.solverSettings << "; the coefficient belongs to them.\n"
        << "// c = C_A l0^2; continuum estimate 120/(31 pi) = "

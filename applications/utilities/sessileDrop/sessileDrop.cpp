@@ -84,7 +84,7 @@ void run(sph::Application& app)
                                  "firstLayer"});
     std::ostringstream head;
     head << "wettingFactor " << s.wetting << ", surfaceTensionModel "
-         << sph::SurfaceTensionSettings::modelName(s.model)
+         << s.model
          << ", c = " << s.coefficient << ": " << young;
     dat.comment(head.str());
     dat.comment("height, radius [m] (each includes l0/2); contactAngle 2 atan(height/radius)"

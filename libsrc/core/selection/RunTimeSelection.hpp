@@ -84,13 +84,20 @@ public:
     {
         const std::string word = key.deflt.empty() || dict.found(key.keyword)
             ? dict.get<std::string>(key.keyword) : key.deflt;
-        const auto found = table().find(word);
-        if (found == table().end())
+        const Constructor found = find(word);
+        if (!found)
         {
             dict.fail(key.keyword,
                       "unknown " + key.family + " type '" + word + "'; valid types: " + wordList());
         }
-        return found->second;
+        return found;
+    }
+
+    //- The constructor registered under word, or nullptr.
+    static Constructor find(const std::string& word)
+    {
+        const auto found = table().find(word);
+        return found == table().end() ? nullptr : found->second;
     }
 
     //- The registered words, sorted.

@@ -1,5 +1,8 @@
 #include "sph/forces/ExplicitForces.hpp"
 
+#include "sph/forces/SurfaceTensionModel.hpp"
+#include "sph/forces/ViscosityModel.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -96,14 +99,14 @@ void withEnabled(Fn&& fn, const std::tuple<const Chosen&...>& chosen,
 template<class Fn>
 void ExplicitForces::withTerms(Fn&& fn) const
 {
-    withEnabled
+    std::apply
     (
-        [&](const auto&... terms) { fn(gravity_, terms...); },
-        std::tuple<>(),
-        viscosity_,
-        viscosityWalls_,
-        surfaceTension_,
-        surfaceTensionWetting_
+        [&](const auto&... optionalTerms)
+        {
+            withEnabled([&](const auto&... terms) { fn(gravity_, terms...); },
+                        std::tuple<>(), optionalTerms...);
+        },
+        terms_
     );
 }
 
@@ -114,7 +117,7 @@ ExplicitForces::ExplicitForces(const Vector3& g, scalar nu, scalar volume, scala
 {
     if (nu > 0)
     {
-        viscosity_.emplace(nu, volume, h);
+        enable(Viscosity_Morris1997(nu, volume, h));
     }
 }
 
@@ -131,41 +134,16 @@ ExplicitForces::ExplicitForces
 :
     gravity_(g)
 {
-    if (!(nu > 0))
+    if (nu > 0)
     {
-        return;
+        ViscosityModel::New(dict, {nu, volume, kernel, l0})->enable(*this);
     }
-    const scalar h = kernelH(kernel);
-    scalar lambda = 1;
-    std::string walls = "wall";
-    if (dict)
+    else if (dict)
     {
-        if (dict->getWord("laplacianNormalisation", {"none", "lattice"}, "none") == "lattice")
-        {
-            lambda = latticeLaplacianFactor(kernel, l0, volume);
-        }
-        walls = dict->getWord("wallVelocity", {"wall", "extrapolated"}, "wall");
+        // The options of a switched-off term are not typos.
+        dict->findEntry("wallVelocity");
+        dict->findEntry("laplacianNormalisation");
     }
-    if (walls == "wall")
-    {
-        viscosity_.emplace(nu, volume, h, lambda);
-        return;
-    }
-    const scalar betaMax = dict->getScalarInRange("betaMax", 1.0, std::nullopt);
-    std::vector<WallPlane> planes;
-    const Dictionary& planesDict = dict->subDict("wallPlanes");
-    for (const std::string& key : planesDict.keys())
-    {
-        const Dictionary& w = planesDict.subDict(key);
-        const Vector3 n = w.get<Vector3>("normal");
-        if (!(n.norm() > 0)) w.fail("normal", "the wall normal must not be zero");
-        planes.push_back({w.get<Vector3>("point"), n.normalized()});
-    }
-    if (planes.empty())
-    {
-        dict->fail("wallPlanes", "wallVelocity extrapolated needs at least one plane");
-    }
-    viscosityWalls_.emplace(nu, volume, h, lambda, std::move(planes), betaMax);
 }
 
 
@@ -222,24 +200,20 @@ void ExplicitForces::setSurfaceTension
     const Kernel& kernel
 )
 {
-    surfaceTension_.reset();
-    surfaceTensionWetting_.reset();
+    std::get<std::optional<SurfaceTension_Kanaya>>(terms_).reset();
+    std::get<std::optional<SurfaceTension_KanayaWetting>>(terms_).reset();
     surfaceGradient_ = 0;
-    if (!s.enabled()) return;
-    if (s.model == SurfaceTensionSettings::Model::surfaceAttraction)
+    if (s.enabled())
     {
-        surfaceTensionWetting_.emplace(s, rho0, l0);
-        // |sum_b gradW_ab| at weight 1 (the colour gradient over V).
-        surfaceGradient_ = surfaceWeightScale*flatSurfaceGradient(kernel, l0)/(l0*l0*l0);
+        SurfaceTensionModel::named(s.model)->enable(*this, s, rho0, l0, kernel);
     }
-    else if (s.wetting != 1)
-    {
-        surfaceTensionWetting_.emplace(s, rho0, l0);
-    }
-    else
-    {
-        surfaceTension_.emplace(s, rho0, l0);
-    }
+}
+
+
+void ExplicitForces::enableSurfaceWeights(const Kernel& kernel, scalar l0)
+{
+    // |sum_b gradW_ab| at weight 1 (the colour gradient over V).
+    surfaceGradient_ = surfaceWeightScale*flatSurfaceGradient(kernel, l0)/(l0*l0*l0);
 }
 
 
@@ -309,7 +283,8 @@ void ExplicitForces::surfaceWeights
 
 void ExplicitForces::setAttractionWeights(const scalar* w)
 {
-    if (surfaceTensionWetting_) surfaceTensionWetting_->setWeights(w);
+    auto& t = std::get<std::optional<SurfaceTension_KanayaWetting>>(terms_);
+    if (t) t->setWeights(w);
 }
 
 

@@ -5,16 +5,17 @@ Description
     particle term (gravity). Forces act on the fluid particles only; inflow
     and solid particles move by their prescribed velocities.
 
-    The scene pays only for the terms it enables. Each optional term is a
-    std::optional member; accelerations() walks the members once per call
+    The scene pays only for the terms it enables. The optional terms are a
+    tuple of std::optional (Terms); accelerations() walks it once per call
     and instantiates the particle loop for exactly the present ones (a
     template on the kernel type and on the list of enabled terms, see
     ForceTerm.hpp). A disabled term is thus absent from the inner loop, not
     tested there, and with no pair term at all the neighbour loop is not
-    run. Adding a term is one more optional member and one more argument of
-    the dispatch in ExplicitForces.cpp. enabledTerms() names the terms of
-    that instantiation (the same dispatch), so a test can see that a
-    disabled term is not in the loop.
+    run. The viscosity and surface-tension models (ViscosityModel.hpp,
+    SurfaceTensionModel.hpp), chosen by their words, enable their terms
+    with enable(); a new term is a new ForceTerm type added to Terms.
+    enabledTerms() names the terms of that instantiation (the same
+    dispatch), so a test can see that a disabled term is not in the loop.
 
     See docs/method.md, "4. The step's order" (where the forces enter the
     step, and why per rho0), and sections 6 to 9 for the terms.
@@ -43,6 +44,7 @@ Usage
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace sph
@@ -53,8 +55,8 @@ class ExplicitForces
 public:
     ExplicitForces(const Vector3& g, scalar nu, scalar volume, scalar h);
 
-    //- With the options of Viscosity_Morris1997.hpp from viscosityDict
-    //  (sphSchemes' `viscosity`; null: the defaults); l0 the lattice spacing.
+    //- With the viscosity model of viscosityDict (sphSchemes' `viscosity`,
+    //  ViscosityModel.hpp; null: the defaults); l0 the lattice spacing.
     ExplicitForces(const Vector3& g, scalar nu, scalar volume, const Kernel& kernel,
                    scalar l0, const Dictionary* viscosityDict);
 
@@ -64,16 +66,40 @@ public:
     const Vector3& g() const { return gravity_.g(); }
     //- Gravity applied as scale*g() (Gravity::setScale).
     void setGravityScale(scalar scale) { gravity_.setScale(scale); }
-    bool viscous() const { return viscosity_.has_value() || viscosityWalls_.has_value(); }
+    bool viscous() const
+    {
+        return term<Viscosity_Morris1997>() || term<Viscosity_Morris1997Walls>();
+    }
 
-    //- Surface tension on when s.enabled(): SurfaceTension_Kanaya, or its
-    //  weighted variant for a wetting factor other than 1 or
-    //  surfaceAttraction; off otherwise.
+    //- The optional terms, each enabled by a model.
+    using Terms = std::tuple<std::optional<Viscosity_Morris1997>,
+                             std::optional<Viscosity_Morris1997Walls>,
+                             std::optional<SurfaceTension_Kanaya>,
+                             std::optional<SurfaceTension_KanayaWetting>>;
+
+    //- Switch a term on (replacing one of its type).
+    template<class Term>
+    void enable(Term term) { std::get<std::optional<Term>>(terms_).emplace(std::move(term)); }
+
+    //- The enabled term of type Term, or nullptr.
+    template<class Term>
+    const Term* term() const
+    {
+        const auto& t = std::get<std::optional<Term>>(terms_);
+        return t ? &*t : nullptr;
+    }
+
+    //- The surface weights (surfaceWeights()) are wanted, normalised by the
+    //  colour gradient of weight 1 (surfaceGradient()).
+    void enableSurfaceWeights(const Kernel& kernel, scalar l0);
+
+    //- Surface tension on when s.enabled(), by its model
+    //  (SurfaceTensionModel.hpp); off otherwise.
     void setSurfaceTension(const SurfaceTensionSettings& s, scalar rho0, scalar l0,
                            const Kernel& kernel);
     bool surfaceTension() const
     {
-        return surfaceTension_.has_value() || surfaceTensionWetting_.has_value();
+        return term<SurfaceTension_Kanaya>() || term<SurfaceTension_KanayaWetting>();
     }
 
     //- surfaceAttraction needs the surface weights of the targets (from
@@ -87,10 +113,11 @@ public:
     //  SurfaceTension_KanayaWetting::solidWeight(wettingFactor) solid; real
     //  particles, then the ghosts), set after every neighbour-list build;
     //  the array must stay in place until the next.
-    bool needsAttractionWeights() const { return surfaceTensionWetting_.has_value(); }
+    bool needsAttractionWeights() const { return term<SurfaceTension_KanayaWetting>(); }
     scalar wettingFactor() const
     {
-        return surfaceTensionWetting_ ? surfaceTensionWetting_->wetting() : scalar(1);
+        const auto* t = term<SurfaceTension_KanayaWetting>();
+        return t ? t->wetting() : scalar(1);
     }
     void setAttractionWeights(const scalar* w);
 
@@ -109,10 +136,7 @@ public:
 
 private:
     Gravity gravity_;
-    std::optional<Viscosity_Morris1997> viscosity_;
-    std::optional<Viscosity_Morris1997Walls> viscosityWalls_;
-    std::optional<SurfaceTension_Kanaya> surfaceTension_;
-    std::optional<SurfaceTension_KanayaWetting> surfaceTensionWetting_;
+    Terms terms_;
     scalar surfaceGradient_ = 0;    // |sum_b gradW_ab| of weight 1; 0: no surface weights
 
     //- fn(terms...) with exactly the enabled terms.

@@ -1,5 +1,7 @@
 #include "sph/forces/SurfaceTensionSettings.hpp"
 
+#include "sph/forces/SurfaceTensionModel.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -36,22 +38,18 @@ scalar SurfaceTensionSettings::latticeAdhesion()
 
 scalar SurfaceTensionSettings::youngDupreCosine() const
 {
-    return model == Model::attraction ? 2*wetting - 1
-                                      : latticeAdhesion()*coefficient*wetting - 1;
+    return SurfaceTensionModel::named(model)->youngDupreCosine(*this);
 }
 
 
-SurfaceTensionSettings::Model SurfaceTensionSettings::readModel(const Dictionary& transportProperties)
+std::string SurfaceTensionSettings::readModel(const Dictionary& transportProperties)
 {
-    return transportProperties.getWord("surfaceTensionModel", {"attraction", "surfaceAttraction"},
-                                       "attraction") == "attraction"
-         ? Model::attraction : Model::surfaceAttraction;
-}
-
-
-const char* SurfaceTensionSettings::modelName(Model model)
-{
-    return model == Model::attraction ? "attraction" : "surfaceAttraction";
+    const SurfaceTensionModel::Selection::Key key
+    {
+        "surfaceTensionModel", "surface tension", "attraction"
+    };
+    SurfaceTensionModel::Selection::constructor(transportProperties, key);
+    return transportProperties.getOrDefault<std::string>(key.keyword, key.deflt);
 }
 
 

@@ -1,7 +1,9 @@
 /*---------------------------------------------------------------------------*\
 Description
     The surface-tension entries of constant/transportProperties, read and
-    checked. Two models, both the attraction of SurfaceTension_Kanaya.hpp:
+    checked. The model is chosen by the surfaceTensionModel word
+    (SurfaceTensionModel.hpp, one .cpp each); two exist, both the
+    attraction of SurfaceTension_Kanaya.hpp:
 
     - attraction (default): the paper's, between every pair of liquid
       particles (docs/method.md, "8. Surface tension: the pairwise
@@ -30,15 +32,15 @@ Usage
 #include "core/primitives/types.hpp"
 #include "sph/kernels/Kernel.hpp"
 
+#include <string>
+
 namespace sph
 {
 
 struct SurfaceTensionSettings
 {
-    enum class Model { attraction, surfaceAttraction };
-
     scalar sigma = 0;           // gamma [N/m]; 0: off
-    Model model = Model::attraction;
+    std::string model = "attraction";   // the SurfaceTensionModel's word
     scalar coefficient = 0;     // c = C_A l0^2
     scalar wetting = 1;         // wettingFactor
 
@@ -70,11 +72,9 @@ struct SurfaceTensionSettings
                                        const Dictionary& sphSchemes,
                                        const Kernel& kernel, scalar l0);
 
-    //- The model named by transportProperties' surfaceTensionModel.
-    static Model readModel(const Dictionary& transportProperties);
-
-    //- Its surfaceTensionModel word.
-    static const char* modelName(Model model);
+    //- transportProperties' surfaceTensionModel word (checked against the
+    //  models' table; default attraction).
+    static std::string readModel(const Dictionary& transportProperties);
 };
 
 } // namespace sph
