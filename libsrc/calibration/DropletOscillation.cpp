@@ -91,7 +91,7 @@ DropletRun runDroplet(const DropletSettings& d, scalar c, unsigned realisation)
         std::ostringstream os;
         os << kernelTypeName(solver.kernel()) << " h = " << kernelH(solver.kernel())/d.l0
            << " l0, " << solver.corrector().nCorrectors() << " corrections, freeSurface "
-           << solver.corrector().freeSurfaceName()
+           << solver.corrector().freeSurface().name()
            << ", capillaryTimeStepFactor " << solver.capillaryTimeStepFactor();
         run.solverSettings = os.str();
     }

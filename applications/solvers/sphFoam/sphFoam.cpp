@@ -88,7 +88,7 @@ void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
     std::cout << "\n"
         << "Corrector: " << c.nCorrectors() << " corrections, kappa = " << c.relaxation()
         << ", C dt = " << c.displacementFactor() << " m^2, freeSurface "
-        << c.freeSurfaceName()
+        << c.freeSurface().name()
         << "\n"
         // particleSetup reports rho0 l0^3; the solver's mass makes the
         // lattice's summation density exactly rho0 (DensityCorrector.hpp).

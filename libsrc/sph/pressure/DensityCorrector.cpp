@@ -178,11 +178,8 @@ DensityCorrector::DensityCorrector
     initialCorrectors_(sphSolution.getOrDefault<int>("initialCorrectors", 20)),
     kappa_(sphSolution.getOrDefault<double>("relaxation", 0.5)),
     tolerance_(sphSolution.getOrDefault<double>("densityTolerance", 0)),
-    freeSurface_
-    (
-        sphSolution.getWord("freeSurface", {"compressionOnly", "full"}, "compressionOnly")
-     == "full" ? FreeSurface::full : FreeSurface::compressionOnly
-    ),
+    freeSurface_(FreeSurfaceTreatment::New(sphSolution)),
+    compressionOnly_(freeSurface_->compressionOnly()),
     rho0_(rho0),
     mass_(rho0/latticeKernelSum(kernel, l0)),
     G_(latticeStiffestMode(kernel, l0)),

@@ -16,9 +16,10 @@ Description
     not the single-particle estimate S = latticeGradientSum: the latter
     amplifies the stiffest mode above kappa = 0.48.)
 
-    freeSurface compressionOnly (the default) corrects compression only,
-    so that the deficit of surface particles does not pull them inwards;
-    full keeps the signed error, for confined flows. Wall particles always
+    freeSurface (FreeSurfaceTreatment.hpp): compressionOnly (the default)
+    corrects compression only, so that the deficit of surface particles
+    does not pull them inwards; full keeps the signed error, for confined
+    flows. Wall particles always
     enter as compression only: walls push and never pull. The optional
     tensileCorrection gives every pair a short-range repulsion against
     pairing, P_a + P_b -> P_a + P_b + (s0/rho0) (W(r_ab)/W(dq h))^4. Mass:
@@ -50,8 +51,10 @@ Usage
 #include "core/primitives/types.hpp"
 #include "sph/kernels/Kernel.hpp"
 #include "sph/neighbours/NeighbourList.hpp"
+#include "sph/pressure/FreeSurfaceTreatment.hpp"
 
 #include <cstddef>
+#include <memory>
 
 namespace sph
 {
@@ -70,8 +73,6 @@ scalar latticeStiffestMode(const Kernel& kernel, scalar l0);
 class DensityCorrector
 {
 public:
-    enum class FreeSurface { compressionOnly, full };
-
     DensityCorrector(const Dictionary& sphSolution, const Kernel& kernel,
                      scalar l0, scalar rho0);
 
@@ -83,12 +84,10 @@ public:
     scalar tensileDistance() const { return tensileDistance_; }
     scalar relaxation() const { return kappa_; }
     scalar densityTolerance() const { return tolerance_; }
-    FreeSurface freeSurface() const { return freeSurface_; }
-    //- Its sphSolution word: compressionOnly or full.
-    const char* freeSurfaceName() const
-    {
-        return freeSurface_ == FreeSurface::full ? "full" : "compressionOnly";
-    }
+    //- The free-surface treatment (FreeSurfaceTreatment.hpp).
+    const FreeSurfaceTreatment& freeSurface() const { return *freeSurface_; }
+    //- Whether the fluid's error is clipped to compression.
+    bool compressionOnly() const { return compressionOnly_; }
     scalar mass() const { return mass_; }
     scalar rho0() const { return rho0_; }
     //- G of latticeStiffestMode.
@@ -123,7 +122,8 @@ private:
     scalar tensileS0_ = 0;
     scalar kappa_;
     scalar tolerance_;
-    FreeSurface freeSurface_;
+    std::shared_ptr<const FreeSurfaceTreatment> freeSurface_;
+    bool compressionOnly_;
     scalar rho0_;
     scalar mass_;
     scalar G_;

@@ -447,7 +447,7 @@ void SphSolver::densityAndPressure()
     corrector_.density(kernel_, solidLists_, 0, visibleSolids_.size(), x_.data(), rho_.data());
 
     const bool compressionOnly =
-        corrector_.freeSurface() == DensityCorrector::FreeSurface::compressionOnly;
+        corrector_.compressionOnly();
     corrector_.pressureTerm(fluidLists_, 0, nTargets, compressionOnly, rho_.data(), P_.data());
     // Walls push, never pull (see DensityCorrector.hpp).
     corrector_.pressureTerm(solidLists_, 0, visibleSolids_.size(), true, rho_.data(), P_.data());
@@ -461,7 +461,7 @@ void SphSolver::densityAndPressure()
 std::pair<scalar, scalar> SphSolver::densityErrors(const scalar* rho) const
 {
     const bool compressionOnly =
-        corrector_.freeSurface() == DensityCorrector::FreeSurface::compressionOnly;
+        corrector_.compressionOnly();
     scalar maxE = 0;
     scalar sumE = 0;
     const scalar rho0 = rho0_;
