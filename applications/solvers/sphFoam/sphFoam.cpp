@@ -108,7 +108,7 @@ void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
     {
         std::cout << "Surface tension: off\n";
     }
-    for (const std::unique_ptr<sph::BoundaryModel>& b : solver.boundaries())
+    for (const std::unique_ptr<sph::BoundaryModel>& b : solver.boundaries().models())
     {
         b->report(std::cout);
     }

@@ -46,7 +46,7 @@ Usage
 #include "post/channel/GapProfile.hpp"
 #include "post/channel/StartupFlow.hpp"
 #include "post/io/PostProcessingFile.hpp"
-#include "post/io/caseConstants.hpp"
+#include "sph/case/CaseConstants.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -31,7 +31,7 @@ Usage
 #include "core/io/FieldIO.hpp"
 #include "post/droplet/DropletShape.hpp"
 #include "post/io/PostProcessingFile.hpp"
-#include "post/io/caseConstants.hpp"
+#include "sph/case/CaseConstants.hpp"
 
 #include <algorithm>
 #include <cmath>

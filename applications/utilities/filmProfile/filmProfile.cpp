@@ -37,7 +37,7 @@ Usage
 #include "core/io/FieldIO.hpp"
 #include "post/film/FilmProfile.hpp"
 #include "post/io/PostProcessingFile.hpp"
-#include "post/io/caseConstants.hpp"
+#include "sph/case/CaseConstants.hpp"
 
 #include <cmath>
 #include <iostream>

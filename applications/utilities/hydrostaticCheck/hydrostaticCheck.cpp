@@ -38,7 +38,7 @@ Usage
 #include "core/io/FieldIO.hpp"
 #include "post/hydrostatic/HydrostaticState.hpp"
 #include "post/io/PostProcessingFile.hpp"
-#include "post/io/caseConstants.hpp"
+#include "sph/case/CaseConstants.hpp"
 
 #include <cstdio>
 #include <iostream>

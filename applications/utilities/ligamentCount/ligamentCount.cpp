@@ -42,7 +42,7 @@ Usage
 #include "core/io/FieldIO.hpp"
 #include "core/io/WriteOptions.hpp"
 #include "post/io/PostProcessingFile.hpp"
-#include "post/io/caseConstants.hpp"
+#include "sph/case/CaseConstants.hpp"
 #include "post/ligaments/LigamentCount.hpp"
 
 #include <chrono>

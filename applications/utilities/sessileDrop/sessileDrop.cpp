@@ -34,7 +34,7 @@ Usage
 #include "core/io/FieldIO.hpp"
 #include "post/droplet/SessileDrop.hpp"
 #include "post/io/PostProcessingFile.hpp"
-#include "post/io/caseConstants.hpp"
+#include "sph/case/CaseConstants.hpp"
 #include "sph/forces/SurfaceTensionSettings.hpp"
 #include "sph/kernels/Kernel.hpp"
 

@@ -45,7 +45,7 @@ Usage
 #include "core/error/error.hpp"
 #include "core/io/FieldIO.hpp"
 #include "post/io/PostProcessingFile.hpp"
-#include "post/io/caseConstants.hpp"
+#include "sph/case/CaseConstants.hpp"
 #include "post/surge/SurgeFront.hpp"
 
 #include <cmath>

@@ -65,18 +65,18 @@ Profiler::Profiler()
 }
 
 
-Profiler::Scope::Scope(Profiler& profiler, Phase phase)
+Profiler::Scope::Scope(Profiler* profiler, Phase phase)
 :
     profiler_(profiler),
-    outer_(profiler.current_)
+    outer_(profiler ? profiler->current_ : Phase::other)
 {
-    profiler_.switchTo(phase);
+    if (profiler_) profiler_->switchTo(phase);
 }
 
 
 Profiler::Scope::~Scope()
 {
-    profiler_.switchTo(outer_);
+    if (profiler_) profiler_->switchTo(outer_);
 }
 
 

@@ -96,17 +96,18 @@ public:
 
     //- The time from construction (or restart()) until the scope is opened
     //  is charged to the phase that was open before; the scope's own time to
-    //  its phase.
+    //  its phase. A null profiler times nothing.
     class Scope
     {
     public:
-        Scope(Profiler& profiler, Phase phase);
+        Scope(Profiler& profiler, Phase phase) : Scope(&profiler, phase) {}
+        Scope(Profiler* profiler, Phase phase);
         ~Scope();
         Scope(const Scope&) = delete;
         Scope& operator=(const Scope&) = delete;
 
     private:
-        Profiler& profiler_;
+        Profiler* profiler_;
         Phase outer_;
     };
 

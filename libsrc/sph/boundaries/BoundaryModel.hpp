@@ -14,10 +14,11 @@ Description
         ghosts()                the periodic copies beyond the sides
         report()                a line or two for the solver's setup report
 
-    readBoundaries() builds the list from constant/sphProperties: each of
-    its boundary dictionaries (periodic, solidMotion, inflow, sinks) is a
-    family of models chosen by its type word (RunTimeSelection), so a new
-    kind of wall motion, inflow or sink is one new file.
+    BoundaryList builds the list from constant/sphProperties: each of its
+    boundary dictionaries (periodic, solidMotion, inflow, sinks) is a family
+    of models chosen by its type word (RunTimeSelection), so a new kind of
+    wall motion, inflow or sink is one new file. It hands each hook to the
+    models that use it.
 
     See docs/method.md, "11. Walls", "12. Periodic sides" and "13. Inflow
     and sinks".
@@ -28,6 +29,7 @@ Description
 #include "core/fields/ParticleCloud.hpp"
 #include "core/selection/RunTimeSelection.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -94,11 +96,37 @@ public:
     virtual void report(std::ostream& os) const = 0;
 };
 
-using BoundaryModels = std::vector<std::unique_ptr<BoundaryModel>>;
+class BoundaryList
+{
+public:
+    //- The models of constant/sphProperties, in the order their changes
+    //  apply: periodic sides, wall motion (ownVelocity when absent),
+    //  inflow, sinks. Throws Error when two make ghosts or move one kind.
+    explicit BoundaryList(const BoundaryContext& context);
 
-//- The boundary models of constant/sphProperties, in the order their
-//  changes apply: periodic sides, wall motion (ownVelocity when absent),
-//  inflow, sinks.
-BoundaryModels readBoundaries(const BoundaryContext& context);
+    const std::vector<std::unique_ptr<BoundaryModel>>& models() const { return models_; }
+
+    //- The periodic copies, or nullptr.
+    PeriodicHalo* ghosts() const { return halo_; }
+
+    //- Whether some model creates or removes particles.
+    bool changesParticles() const { return !changers_.empty(); }
+
+    //- Sets the start velocities of every moved kind (start()).
+    void start(ParticleCloud& cloud) const;
+
+    //- Moves idx[0..n) of kind k on their model's path; false when no
+    //  model moves that kind.
+    bool move(ParticleKind k, Vector3* x, Vector3* u, const std::uint32_t* idx,
+              std::size_t n, scalar dt) const;
+
+    ParticleChanges changeParticles(ParticleCloud& cloud, scalar t) const;
+
+private:
+    std::vector<std::unique_ptr<BoundaryModel>> models_;
+    PeriodicHalo* halo_ = nullptr;
+    std::array<const BoundaryModel*, 3> movers_{};      // by ParticleKind
+    std::vector<BoundaryModel*> changers_;
+};
 
 } // namespace sph

@@ -288,6 +288,16 @@ void ExplicitForces::setAttractionWeights(const scalar* w)
 }
 
 
+void ExplicitForces::attractionWeights(const ParticleKind* kind, std::size_t n, scalar* w) const
+{
+    const scalar solid = SurfaceTension_KanayaWetting::solidWeight(wettingFactor());
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        w[i] = kind[i] == ParticleKind::solid ? solid : scalar(1);
+    }
+}
+
+
 std::vector<std::string> ExplicitForces::enabledTerms() const
 {
     std::vector<std::string> names;

@@ -34,6 +34,7 @@ Usage
 #pragma once
 
 #include "core/dictionary/Dictionary.hpp"
+#include "core/fields/ParticleCloud.hpp"
 #include "core/primitives/types.hpp"
 #include "sph/forces/Gravity.hpp"
 #include "sph/forces/SurfaceTension_Kanaya.hpp"
@@ -120,6 +121,8 @@ public:
         return t ? t->wetting() : scalar(1);
     }
     void setAttractionWeights(const scalar* w);
+    //- Those weights of the real particles w[0, n) from their kinds.
+    void attractionWeights(const ParticleKind* kind, std::size_t n, scalar* w) const;
 
     //- |g| = |sum_b V gradW_ab| of a particle on the flat face of a cubic
     //  lattice of spacing l0 (V = l0^3).

@@ -61,6 +61,18 @@ constexpr std::size_t nSearchCells = (2*reach + 1)*(2*reach + 1)*(2*reach + 1);
 
 } // namespace
 
+scalar NeighbourList::readSkin(const Dictionary& sphSchemes)
+{
+    const Dictionary* search = sphSchemes.findDict("neighbourSearch");
+    const scalar skin = search ? search->getOrDefault<double>("skin", 0.1) : 0.1;
+    if (!(skin > 0 && skin < 1))
+    {
+        search->fail("skin", "the skin, a fraction of the support radius, must lie in (0, 1)");
+    }
+    return skin;
+}
+
+
 NeighbourList::NeighbourList(scalar skinFraction)
 :
     skinFraction_(skinFraction)

@@ -49,6 +49,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "core/dictionary/Dictionary.hpp"
 #include "core/primitives/types.hpp"
 #include "sph/neighbours/CellGrid.hpp"
 
@@ -64,6 +65,9 @@ class NeighbourList
 public:
     //- skinFraction >= 0 (throws sph::Error otherwise).
     explicit NeighbourList(scalar skinFraction = 0.1);
+
+    //- sphSchemes' neighbourSearch skin (default 0.1), checked to lie in (0, 1).
+    static scalar readSkin(const Dictionary& sphSchemes);
 
     scalar skinFraction() const { return skinFraction_; }
     //- Support radius of the last build.

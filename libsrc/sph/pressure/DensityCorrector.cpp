@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -281,6 +282,29 @@ void DensityCorrector::displacement
             displacementLoop<false>(k, lists, t0, t1, Km, 0, 0, x, P, dr);
         }
     }, kernel);
+}
+
+std::pair<scalar, scalar> DensityCorrector::densityErrors
+(
+    const scalar* rho,
+    const std::uint32_t* targets,
+    std::size_t n
+) const
+{
+    const bool compressionOnly = compressionOnly_;
+    const scalar rho0 = rho0_;
+    scalar maxE = 0;
+    scalar sumE = 0;
+    #pragma omp parallel for schedule(static) reduction(max:maxE) reduction(+:sumE)
+    for (std::size_t t = 0; t < n; ++t)
+    {
+        const scalar e = rho[targets[t]] - rho0;
+        const scalar err = (compressionOnly ? std::max(e, scalar(0)) : std::abs(e))/rho0;
+        // A NaN must not hide behind max.
+        maxE = std::max(maxE, err == err ? err : std::numeric_limits<scalar>::infinity());
+        sumE += err;
+    }
+    return {maxE, n ? sumE/scalar(n) : 0};
 }
 
 } // namespace sph

@@ -54,6 +54,8 @@ Usage
 #include "sph/pressure/FreeSurfaceTreatment.hpp"
 
 #include <cstddef>
+#include <cstdint>
+#include <utility>
 #include <memory>
 
 namespace sph
@@ -106,6 +108,12 @@ public:
     //  targets [t0, t1); compressionOnly forces e >= 0.
     void pressureTerm(const NeighbourList& lists, std::size_t t0, std::size_t t1,
                       bool compressionOnly, const scalar* rho, scalar* P) const;
+
+    //- Max and mean relative density error |rho - rho0|/rho0 (compression
+    //  only, e >= 0, under compressionOnly) of the particles targets[0, n);
+    //  a NaN counts as an infinite error.
+    std::pair<scalar, scalar> densityErrors(const scalar* rho, const std::uint32_t* targets,
+                                            std::size_t n) const;
 
     //- dr[a] = -s K m sum_b (P_a + P_b) gradW_ab for the targets [t0, t1),
     //  s = scale in (0, 1] (see SphSolver: steps that change length).

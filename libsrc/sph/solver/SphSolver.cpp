@@ -1,105 +1,17 @@
 #include "sph/solver/SphSolver.hpp"
 
+#include "sph/solver/listScans.hpp"
+
 #include "core/error/error.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
-#include <optional>
 #include <tuple>
 
 namespace sph
 {
-
-namespace
-{
-
-//- A profiler scope when there is a profiler.
-class PhaseTimer
-{
-public:
-    PhaseTimer(Profiler* profiler, Phase phase)
-    {
-        if (profiler) scope_.emplace(*profiler, phase);
-    }
-
-private:
-    std::optional<Profiler::Scope> scope_;
-};
-
-scalar readSpacing(const Dictionary& sphProperties)
-{
-    const scalar l0 = sphProperties.get<double>("particleSpacing");
-    if (!(l0 > 0))
-    {
-        sphProperties.fail("particleSpacing", "the particle spacing l0 must be > 0");
-    }
-    return l0;
-}
-
-scalar readRho0(const Dictionary& transportProperties)
-{
-    const scalar rho0 = transportProperties.get<double>("rho0");
-    if (!(rho0 > 0))
-    {
-        transportProperties.fail("rho0", "the density rho0 must be > 0");
-    }
-    return rho0;
-}
-
-scalar readNu(const Dictionary& transportProperties, scalar rho0)
-{
-    const bool hasNu = transportProperties.found("nu");
-    const bool hasMu = transportProperties.found("mu");
-    if (hasNu == hasMu)
-    {
-        transportProperties.fail
-        (
-            "nu", "give exactly one of 'nu' (kinematic viscosity) and 'mu' (dynamic viscosity)"
-        );
-    }
-    const std::string key = hasNu ? "nu" : "mu";
-    const scalar value = transportProperties.get<double>(key);
-    if (!(value >= 0))
-    {
-        transportProperties.fail(key, "the viscosity must be >= 0");
-    }
-    return hasNu ? value : value/rho0;
-}
-
-scalar readSkin(const Dictionary& sphSchemes)
-{
-    const Dictionary* search = sphSchemes.findDict("neighbourSearch");
-    const scalar skin = search ? search->getOrDefault<double>("skin", 0.1) : 0.1;
-    if (!(skin > 0 && skin < 1))
-    {
-        search->fail("skin", "the skin, a fraction of the support radius, must lie in (0, 1)");
-    }
-    return skin;
-}
-
-//- sqrt(|g| H), H the extent of the particles along g.
-scalar gravityVelocityScale(const Vector3& g, const std::vector<Vector3>& x)
-{
-    const scalar gMag = g.norm();
-    if (!(gMag > 0) || x.empty())
-    {
-        return 0;
-    }
-    const Vector3 n = g/gMag;
-    scalar lo = std::numeric_limits<scalar>::max();
-    scalar hi = -lo;
-    for (const Vector3& p : x)
-    {
-        lo = std::min(lo, n.dot(p));
-        hi = std::max(hi, n.dot(p));
-    }
-    return std::sqrt(gMag*(hi - lo));
-}
-
-} // namespace
-
 
 SphSolver::SphSolver
 (
@@ -114,78 +26,40 @@ SphSolver::SphSolver
 :
     cloud_(cloud),
     profiler_(profiler),
-    l0_(readSpacing(sphProperties)),
-    rho0_(readRho0(transportProperties)),
-    nu_(readNu(transportProperties, rho0_)),
+    constants_(CaseConstants::read(sphProperties, transportProperties, &g)),
+    l0_(constants_.l0),
+    rho0_(constants_.rho0),
+    nu_(constants_.nu),
     kernel_(selectKernel(sphSchemes, l0_)),
     support_(kernelSupport(kernel_)),
-    velocityScale_(gravityVelocityScale(g.get<Vector3>("value"), cloud.positions)),
-    rampTime_(g.getOrDefault<double>("rampTime", 0)),
-    capillaryFactor_(sphSolution.getOrDefault<double>("capillaryTimeStepFactor", 0.1)),
+    tension_(SurfaceTensionSettings::read(transportProperties, sphSchemes, kernel_, l0_)),
+    limits_(sphSolution, constants_, kernel_, cloud.positions),
     corrector_(sphSolution, kernel_, l0_, rho0_),
-    forces_(g.get<Vector3>("value"), nu_, corrector_.mass()/rho0_, kernel_, l0_,
+    forces_(constants_.g, nu_, corrector_.mass()/rho0_, kernel_, l0_,
             sphSchemes.findDict("viscosity")),
+    fluidLists_(NeighbourList::readSkin(sphSchemes)),
+    solidLists_(fluidLists_.skinFraction()),
     boundaries_
-    (
-        readBoundaries
-        ({
-            sphProperties, cloud.positions, l0_, rho0_, support_*(1 + readSkin(sphSchemes))
-        })
-    ),
-    fluidLists_(readSkin(sphSchemes)),
-    solidLists_(readSkin(sphSchemes))
+    ({
+        sphProperties, cloud.positions, l0_, rho0_, support_*(1 + fluidLists_.skinFraction())
+    }),
+    halo_(boundaries_.ghosts())
 {
     if (cloud.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()/2))
     {
         throw Error("too many particles for 32-bit particle indices");
     }
 
-    if (!(capillaryFactor_ > 0 && capillaryFactor_ <= 1))
-    {
-        sphSolution.fail("capillaryTimeStepFactor",
-                         "expected a factor in (0, 1] of the capillary time-step limit");
-    }
-
-    if (!(rampTime_ >= 0))
-    {
-        g.fail("rampTime", "the gravity ramp time must be >= 0 (0 switches it off)");
-    }
-
-    // OpenFOAM's constant/g carries its dimensions; the value is SI anyway.
-    g.findEntry("dimensions");
-
-    tension_ = SurfaceTensionSettings::read(transportProperties, sphSchemes, kernel_, l0_);
     forces_.setSurfaceTension(tension_, rho0_, l0_, kernel_);
-
-    for (const std::unique_ptr<BoundaryModel>& b : boundaries_)
-    {
-        if (PeriodicHalo* ghosts = b->ghosts())
-        {
-            if (halo_) throw Error("only one boundary model may make periodic copies");
-            halo_ = ghosts;
-        }
-        if (const std::optional<ParticleKind> kind = b->moves())
-        {
-            const BoundaryModel*& mover = movers_[std::size_t(*kind)];
-            if (mover) throw Error("two boundary models move the same kind of particle");
-            mover = b.get();
-        }
-        if (b->changesParticles()) changers_.push_back(b.get());
-    }
-
     // Walls and inflow have the velocities of their motion from the start.
-    std::vector<std::uint32_t> idx;
-    for (const ParticleKind kind : {ParticleKind::solid, ParticleKind::inflow})
-    {
-        const BoundaryModel* mover = movers_[std::size_t(kind)];
-        if (!mover) continue;
-        idx.clear();
-        for (std::size_t i = 0; i < cloud_.size(); ++i)
-        {
-            if (cloud_.kind[i] == kind) idx.push_back(std::uint32_t(i));
-        }
-        mover->start(cloud_.positions.data(), cloud_.U.data(), idx.data(), idx.size());
-    }
+    boundaries_.start(cloud_);
+}
+
+
+ListedParticles SphSolver::listed() const
+{
+    return {fluidLists_, fluidTargets_.data(), nFluid_, x_.data(), cloud_.size(),
+            ghostSources(), cloud_.kind.data(), cloud_.origId.data()};
 }
 
 
@@ -212,11 +86,7 @@ void SphSolver::movePrescribed
 {
     Vector3* x = x_.data();
     Vector3* u = u_.data();
-    if (const BoundaryModel* mover = movers_[std::size_t(k)])
-    {
-        mover->move(x, u, idx, n, dt);
-        return;
-    }
+    if (boundaries_.move(k, x, u, idx, n, dt)) return;
     #pragma omp parallel for schedule(static)
     for (std::size_t t = 0; t < n; ++t)
     {
@@ -273,154 +143,26 @@ void SphSolver::rebuild()
     updateGhosts(x_, true);
 
     fluidLists_.build(x_.data(), nAll, fluidTargets_.data(), fluidTargets_.size(), support_);
-    separateCoincident();
+    separateCoincident(listed(), l0_, x_.data(), cloud_.positions.data(), coincident_);
 
     if (forces_.needsAttractionWeights())
     {
         attraction_.resize(nAll);
-        const scalar w = forces_.wettingFactor();
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            attraction_[i] = cloud_.kind[i] == ParticleKind::solid
-                ? SurfaceTension_KanayaWetting::solidWeight(w) : scalar(1);
-        }
+        forces_.attractionWeights(cloud_.kind.data(), n, attraction_.data());
         updateGhostScalars(attraction_.data());
         forces_.setAttractionWeights(attraction_.data());
     }
 
-    // The solid particles some fluid or inflow particle can see (through a
-    // ghost: its source).
-    seen_.assign(n, 0);
-    const std::uint32_t* sources = ghostSources();
-    const std::size_t nTargets = fluidTargets_.size();
-    #pragma omp parallel for schedule(static)
-    for (std::size_t t = 0; t < nTargets; ++t)
-    {
-        for (const std::uint32_t* b = fluidLists_.begin(t); b != fluidLists_.end(t); ++b)
-        {
-            const std::uint32_t j = *b < n ? *b : sources[*b - n];
-            if (cloud_.kind[j] == ParticleKind::solid)
-            {
-                #pragma omp atomic write
-                seen_[j] = 1;
-            }
-        }
-    }
-    visibleSolids_.clear();
+    findVisibleSolids(listed(), fluidTargets_.size(), solids_, seen_, visibleSolids_);
     for (const std::uint32_t s : solids_)
     {
-        if (seen_[s]) visibleSolids_.push_back(s);
-        else rho_[s] = rho0_;        // never summed: reported as at rest
+        if (!seen_[s]) rho_[s] = rho0_;     // never summed: reported as at rest
     }
     solidLists_.buildOnGridOf(fluidLists_, x_.data(), visibleSolids_.data(), visibleSolids_.size());
 
-    if (!built_) checkWallThickness();
+    if (!built_) warnThinWalls(listed(), l0_, support_);
     built_ = true;
     particlesChanged_ = false;
-}
-
-
-void SphSolver::checkWallThickness() const
-{
-    // A fluid particle at a wall needs wall particles as deep into the wall
-    // as its support reaches, or the wall's back side leaves a density
-    // deficit that lets the fluid in. Along the wall normal seen from a
-    // (the mean direction to its solid neighbours within the support), the
-    // deepest listed solid neighbour of a full wall lies less than one
-    // spacing short of the support radius; deeper than that the next layer
-    // is outside anyway. The depth looks into the skin too: at h = l0 the
-    // second layer lies exactly on the support radius.
-    const std::size_t n = cloud_.size();
-    const std::uint32_t* sources = ghostSources();
-    const scalar support2 = support_*support_;
-    std::size_t thin = 0;
-    scalar worstDepth = support_;
-    std::size_t worst = 0;
-    for (std::size_t t = 0; t < nFluid_; ++t)
-    {
-        const std::uint32_t a = fluidTargets_[t];
-        Vector3 normal = Vector3::Zero();
-        int nSolid = 0;
-        for (const std::uint32_t* b = fluidLists_.begin(t); b != fluidLists_.end(t); ++b)
-        {
-            const std::uint32_t j = *b < n ? *b : sources[*b - n];
-            const Vector3 d = x_[*b] - x_[a];
-            if (cloud_.kind[j] == ParticleKind::solid && d.squaredNorm() < support2)
-            {
-                normal += d;
-                ++nSolid;
-            }
-        }
-        if (nSolid < 3 || !(normal.squaredNorm() > 0)) continue;
-        normal.normalize();
-        scalar depth = 0;
-        for (const std::uint32_t* b = fluidLists_.begin(t); b != fluidLists_.end(t); ++b)
-        {
-            const std::uint32_t j = *b < n ? *b : sources[*b - n];
-            if (cloud_.kind[j] == ParticleKind::solid)
-            {
-                depth = std::max(depth, (x_[*b] - x_[a]).dot(normal));
-            }
-        }
-        if (depth + 0.95*l0_ < support_)
-        {
-            ++thin;
-            if (depth < worstDepth) { worstDepth = depth; worst = a; }
-        }
-    }
-    if (thin)
-    {
-        const Vector3& x = x_[worst];
-        std::cerr << "Warning: " << thin << " fluid particle(s) see a wall thinner than the"
-                     " kernel support; e.g. origId " << cloud_.origId[worst] << " at ("
-                  << x.x() << " " << x.y() << " " << x.z() << "): wall particles only "
-                  << worstDepth/l0_ << " l0 deep along the wall normal, support "
-                  << support_/l0_ << " l0. Add wall layers (the support is 2 hRatio l0)"
-                     " or the fluid may leak through.\n";
-    }
-}
-
-
-void SphSolver::separateCoincident()
-{
-    // Two particles at the same place see no kernel gradient between them
-    // (gradW vanishes at r = 0), so no correction can ever part them: they
-    // would move as one particle of twice the mass. Of such a pair the one
-    // later in the list steps aside by 1e-3 l0, in a direction fixed by its
-    // origId (reproducible at any thread count); the corrections then push
-    // the pair apart. Only fluid moves; the test per pair is one compare.
-    const scalar tiny2 = (1e-6*l0_)*(1e-6*l0_);
-    const std::size_t n = cloud_.size();
-    coincident_.assign(nFluid_, 0);
-    std::size_t moved = 0;
-    #pragma omp parallel for schedule(static) reduction(+:moved)
-    for (std::size_t t = 0; t < nFluid_; ++t)
-    {
-        const std::uint32_t a = fluidTargets_[t];
-        for (const std::uint32_t* b = fluidLists_.begin(t); b != fluidLists_.end(t); ++b)
-        {
-            if (*b < a && *b < n && (x_[a] - x_[*b]).squaredNorm() < tiny2)
-            {
-                coincident_[t] = 1;
-                ++moved;
-                break;
-            }
-        }
-    }
-    for (std::size_t t = 0; moved && t < nFluid_; ++t)
-    {
-        if (!coincident_[t]) continue;
-        const std::uint32_t a = fluidTargets_[t];
-        const scalar phi = 2.399963*scalar(cloud_.origId[a]);     // golden angle
-        const Vector3 dir = Vector3(std::cos(phi), std::sin(phi), 0.5).normalized();
-        x_[a] += (1e-3*l0_)*dir;
-        cloud_.positions[a] = x_[a];
-    }
-    if (moved)
-    {
-        std::cerr << "Warning: " << moved << " fluid particle(s) coincided with another;"
-                     " moved by 1e-3 l0 so that the corrections can separate them\n";
-    }
 }
 
 
@@ -446,37 +188,14 @@ void SphSolver::densityAndPressure()
     corrector_.density(kernel_, fluidLists_, 0, nTargets, x_.data(), rho_.data());
     corrector_.density(kernel_, solidLists_, 0, visibleSolids_.size(), x_.data(), rho_.data());
 
-    const bool compressionOnly =
-        corrector_.compressionOnly();
+    const bool compressionOnly = corrector_.compressionOnly();
     corrector_.pressureTerm(fluidLists_, 0, nTargets, compressionOnly, rho_.data(), P_.data());
     // Walls push, never pull (see DensityCorrector.hpp).
     corrector_.pressureTerm(solidLists_, 0, visibleSolids_.size(), true, rho_.data(), P_.data());
     updateGhostScalars(P_.data());
 
     // The error the corrector acts on.
-    std::tie(stats_.maxDensityError, stats_.meanDensityError) = densityErrors(rho_.data());
-}
-
-
-std::pair<scalar, scalar> SphSolver::densityErrors(const scalar* rho) const
-{
-    const bool compressionOnly =
-        corrector_.compressionOnly();
-    scalar maxE = 0;
-    scalar sumE = 0;
-    const scalar rho0 = rho0_;
-    const std::uint32_t* targets = fluidTargets_.data();
-    const std::size_t nFluid = nFluid_;
-    #pragma omp parallel for schedule(static) reduction(max:maxE) reduction(+:sumE)
-    for (std::size_t t = 0; t < nFluid; ++t)
-    {
-        const scalar e = rho[targets[t]] - rho0;
-        const scalar err = (compressionOnly ? std::max(e, scalar(0)) : std::abs(e))/rho0;
-        // A NaN must not hide behind max: it is reported as infinite.
-        maxE = std::max(maxE, err == err ? err : std::numeric_limits<scalar>::infinity());
-        sumE += err;
-    }
-    return {maxE, nFluid ? sumE/scalar(nFluid) : 0};
+    std::tie(stats_.maxDensityError, stats_.meanDensityError) = corrector_.densityErrors(rho_.data(), fluidTargets_.data(), nFluid_);
 }
 
 
@@ -484,7 +203,7 @@ void SphSolver::step(scalar dt)
 {
     const std::size_t n = cloud_.size();
     {
-        PhaseTimer timer(profiler_, Phase::neighbourSearch);
+        Profiler::Scope timer(profiler_, Phase::neighbourSearch);
         if (!built_ || particlesChanged_ || x_.size() < n)
         {
             rebuild();
@@ -508,7 +227,7 @@ void SphSolver::step(scalar dt)
 
     // 1. Explicit forces at (x^n, v^n).
     {
-        PhaseTimer timer(profiler_, Phase::forces);
+        Profiler::Scope timer(profiler_, Phase::forces);
         updateGhosts(u_, false);
         if (forces_.needsSurfaceWeights())
         {
@@ -541,7 +260,7 @@ void SphSolver::step(scalar dt)
     for (int k = 0; k < corrector_.nCorrectors(); ++k)
     {
         {
-            PhaseTimer timer(profiler_, Phase::density);
+            Profiler::Scope timer(profiler_, Phase::density);
             updateGhosts(x_, true);
             densityAndPressure();
         }
@@ -550,7 +269,7 @@ void SphSolver::step(scalar dt)
             break;
         }
 
-        PhaseTimer timer(profiler_, Phase::corrections);
+        Profiler::Scope timer(profiler_, Phase::corrections);
         corrector_.displacement(kernel_, fluidLists_, 0, nFluid, x, P_.data(), dr_.data(), scale);
         const Vector3* dr = dr_.data();
         #pragma omp parallel for schedule(static)
@@ -565,11 +284,11 @@ void SphSolver::step(scalar dt)
     if (measureFinal_)
     {
         // The fluid's density sums need its neighbours' positions only.
-        PhaseTimer timer(profiler_, Phase::density);
+        Profiler::Scope timer(profiler_, Phase::density);
         updateGhosts(x_, true);
         corrector_.density(kernel_, fluidLists_, 0, nFluid, x, rhoFinal_.data());
         std::tie(stats_.finalMaxDensityError, stats_.finalMeanDensityError) =
-            densityErrors(rhoFinal_.data());
+            corrector_.densityErrors(rhoFinal_.data(), fluidTargets_.data(), nFluid_);
     }
     else
     {
@@ -584,11 +303,7 @@ void SphSolver::step(scalar dt)
 
 SphSolver::ParticleChanges SphSolver::changeParticles(scalar t)
 {
-    ParticleChanges changes;
-    for (BoundaryModel* b : changers_)
-    {
-        b->changeParticles(cloud_, t, changes);
-    }
+    const ParticleChanges changes = boundaries_.changeParticles(cloud_, t);
     if (changes.converted || changes.removed || changes.created)
     {
         if (cloud_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()/2))
@@ -647,7 +362,7 @@ scalar SphSolver::gravityRamp(scalar t, scalar T)
 
 void SphSolver::setTime(scalar t)
 {
-    forces_.setGravityScale(gravityRamp(t, rampTime_));
+    forces_.setGravityScale(gravityRamp(t, constants_.gravityRampTime));
 }
 
 
@@ -662,22 +377,7 @@ scalar SphSolver::wantedDeltaT(scalar maxCo) const
     {
         if (kind[i] != ParticleKind::solid) vMax = std::max(vMax, u[i].norm());
     }
-    const scalar v = std::max(vMax, velocityScale_);
-    scalar dt = v > 0 ? maxCo*l0_/v : std::numeric_limits<scalar>::infinity();
-    if (nu_ > 0)
-    {
-        const scalar h = kernelH(kernel_);
-        dt = std::min(dt, 0.125*h*h/nu_);
-    }
-    return std::min(dt, capillaryDeltaT());
-}
-
-
-scalar SphSolver::capillaryDeltaT() const
-{
-    return tension_.enabled()
-         ? capillaryFactor_*std::sqrt(rho0_*l0_*l0_*l0_/(2*pi*tension_.sigma))
-         : std::numeric_limits<scalar>::infinity();
+    return limits_.wanted(maxCo, vMax);
 }
 
 
@@ -685,7 +385,7 @@ void SphSolver::prepareWrite()
 {
     // rebuild() wraps and sorts the cloud itself; the working arrays
     // follow at the next step.
-    PhaseTimer timer(profiler_, Phase::neighbourSearch);
+    Profiler::Scope timer(profiler_, Phase::neighbourSearch);
     rebuild();
 }
 

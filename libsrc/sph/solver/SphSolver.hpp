@@ -60,11 +60,14 @@ Usage
 #include "core/time/Profiler.hpp"
 #include "sph/boundaries/BoundaryModel.hpp"
 #include "sph/boundaries/PeriodicHalo.hpp"
+#include "sph/case/CaseConstants.hpp"
 #include "sph/forces/ExplicitForces.hpp"
 #include "sph/forces/SurfaceTensionSettings.hpp"
 #include "sph/kernels/Kernel.hpp"
 #include "sph/neighbours/NeighbourList.hpp"
 #include "sph/pressure/DensityCorrector.hpp"
+#include "sph/solver/TimeStepLimits.hpp"
+#include "sph/solver/listScans.hpp"
 
 #include <array>
 #include <cstddef>
@@ -128,10 +131,10 @@ public:
 
     //- The gravity ramp factor s(t) for ramp time T (1 when T = 0).
     static scalar gravityRamp(scalar t, scalar T);
-    scalar gravityRampTime() const { return rampTime_; }
+    scalar gravityRampTime() const { return constants_.gravityRampTime; }
 
     //- The capillary limit's factor (sphSolution capillaryTimeStepFactor).
-    scalar capillaryTimeStepFactor() const { return capillaryFactor_; }
+    scalar capillaryTimeStepFactor() const { return limits_.capillaryFactor(); }
 
     //- The step the solver's limits allow (docs/method.md, section 15).
     scalar wantedDeltaT(scalar maxCo) const;
@@ -150,6 +153,7 @@ public:
     void measureFinalDensity(bool measure) { measureFinal_ = measure; }
 
     const Kernel& kernel() const { return kernel_; }
+    const CaseConstants& constants() const { return constants_; }
     scalar l0() const { return l0_; }
     scalar rho0() const { return rho0_; }
     scalar nu() const { return nu_; }
@@ -157,14 +161,14 @@ public:
     scalar sigma() const { return tension_.sigma; }
     const SurfaceTensionSettings& surfaceTension() const { return tension_; }
     //- The capillary limit of the step (infinity without surface tension).
-    scalar capillaryDeltaT() const;
+    scalar capillaryDeltaT() const { return limits_.capillary(); }
     const ExplicitForces& forces() const { return forces_; }
     const Vector3& g() const { return forces_.g(); }
     const DensityCorrector& corrector() const { return corrector_; }
     //- The boundary models of sphProperties (BoundaryModel.hpp).
-    const BoundaryModels& boundaries() const { return boundaries_; }
+    const BoundaryList& boundaries() const { return boundaries_; }
     //- Whether some boundary creates or removes particles (inflow, sinks).
-    bool changesParticles() const { return !changers_.empty(); }
+    bool changesParticles() const { return boundaries_.changesParticles(); }
     //- Periodic copies at the last neighbour-list build.
     std::size_t nGhosts() const { return halo_ ? halo_->nGhosts() : 0; }
     //- Neighbour lists of the fluid and inflow particles.
@@ -177,23 +181,20 @@ private:
     ParticleCloud& cloud_;
     Profiler* profiler_;
 
+    CaseConstants constants_;
     scalar l0_;
     scalar rho0_;
     scalar nu_;
-    SurfaceTensionSettings tension_;
     Kernel kernel_;
     scalar support_;
-    scalar velocityScale_;      // sqrt(|g| H)
-    scalar rampTime_;           // gravity ramp time T (0: none)
-    scalar capillaryFactor_;    // of the capillary time-step limit
+    SurfaceTensionSettings tension_;
+    TimeStepLimits limits_;
     DensityCorrector corrector_;
     ExplicitForces forces_;
-    BoundaryModels boundaries_;
-    PeriodicHalo* halo_ = nullptr;                  // the periodic copies, if any
-    std::array<const BoundaryModel*, 3> movers_{};  // by ParticleKind: prescribed paths
-    std::vector<BoundaryModel*> changers_;          // those that change particles
     NeighbourList fluidLists_;
     NeighbourList solidLists_;
+    BoundaryList boundaries_;
+    PeriodicHalo* halo_;        // the periodic copies, if any
     bool built_ = false;
     bool particlesChanged_ = false;
     std::array<scalar, 3> lastDt_ {0, 0, 0};     // the last steps, newest first
@@ -222,8 +223,8 @@ private:
     bool measureFinal_ = false;
 
     void rebuild();
-    void separateCoincident();
-    void checkWallThickness() const;
+    //- The fluid lists as listChecks.hpp sees them.
+    ListedParticles listed() const;
     void copyIn();
     void copyOut();
     void updateGhosts(std::vector<Vector3>& f, bool asPoints);
@@ -234,8 +235,6 @@ private:
     //- The ghosts' sources, or nullptr without periodic sides.
     const std::uint32_t* ghostSources() const;
     void densityAndPressure();
-    //- Max and mean density error over the fluid particles from rho.
-    std::pair<scalar, scalar> densityErrors(const scalar* rho) const;
 };
 
 } // namespace sph
