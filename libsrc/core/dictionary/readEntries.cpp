@@ -44,6 +44,28 @@ std::pair<scalar, scalar> readRange(const Dictionary& dict, const std::string& k
     return {values[0], values[1]};
 }
 
+Vector3 readReferenceDirection(const Dictionary& dict, const Vector3& axis)
+{
+    Vector3 reference = Vector3::Zero();
+    if (dict.found("referenceDirection"))
+    {
+        reference = readDirection(dict, "referenceDirection");
+    }
+    else
+    {
+        Eigen::Index least = 0;
+        axis.cwiseAbs().minCoeff(&least);
+        reference[least] = 1;
+    }
+    reference -= reference.dot(axis)*axis;
+    if (reference.norm() < 1e-9)
+    {
+        dict.fail("referenceDirection", "must not be parallel to the axis");
+    }
+    return reference.normalized();
+}
+
+
 scalar readAngularSpeed(const Dictionary& dict)
 {
     const bool hasRpm = dict.found("rpm");

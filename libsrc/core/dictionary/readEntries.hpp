@@ -25,6 +25,11 @@ Vector3 readDirection(const Dictionary& dict, const std::string& keyword);
 //- A two-value entry `(lo hi)` with lo < hi.
 std::pair<scalar, scalar> readRange(const Dictionary& dict, const std::string& keyword);
 
+//- The unit direction of angle 0 about the unit axis: the optional
+//  `referenceDirection` made normal to the axis, by default the coordinate
+//  direction least aligned with it. Fails when it is parallel to the axis.
+Vector3 readReferenceDirection(const Dictionary& dict, const Vector3& axis);
+
 //- An angular speed [rad/s] given as exactly one of `rpm` [1/min] and
 //  `omega` [rad/s].
 scalar readAngularSpeed(const Dictionary& dict);

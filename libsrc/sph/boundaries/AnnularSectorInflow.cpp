@@ -37,24 +37,7 @@ AnnularSectorInflow::AnnularSectorInflow(const Dictionary& dict, const BoundaryC
     const scalar l0 = l0_;
     centre_ = dict.get<Vector3>("centre");
     axis_ = readDirection(dict, "axis");
-    Vector3 reference;
-    if (dict.found("referenceDirection"))
-    {
-        reference = readDirection(dict, "referenceDirection");
-    }
-    else
-    {
-        Eigen::Index least = 0;
-        axis_.cwiseAbs().minCoeff(&least);
-        reference = Vector3::Zero();
-        reference[least] = 1;
-    }
-    reference -= reference.dot(axis_)*axis_;
-    if (reference.norm() < 1e-9)
-    {
-        dict.fail("referenceDirection", "must not be parallel to the axis");
-    }
-    e1_ = reference.normalized();
+    e1_ = readReferenceDirection(dict, axis_);
     e2_ = axis_.cross(e1_);
 
     const auto [rMin, rMax] = readRange(dict, "radialRange");

@@ -37,24 +37,7 @@ struct RotationalPair final : PeriodicPair
         }
         angle = degrees*pi/180;
 
-        Vector3 reference;
-        if (dict.found("referenceDirection"))
-        {
-            reference = readDirection(dict, "referenceDirection");
-        }
-        else
-        {
-            Eigen::Index least = 0;
-            axis.cwiseAbs().minCoeff(&least);
-            reference = Vector3::Zero();
-            reference[least] = 1;
-        }
-        reference -= reference.dot(axis)*axis;
-        if (reference.norm() < 1e-9)
-        {
-            dict.fail("referenceDirection", "must not be parallel to the rotation axis");
-        }
-        reference.normalize();
+        const Vector3 reference = readReferenceDirection(dict, axis);
 
         forward = RigidTransform::rotation(axis, centre, angle);
         backward = forward.inverse();
