@@ -1,6 +1,7 @@
 #include "vtkIO/SectorRotation.hpp"
 
 #include "core/dictionary/Dictionary.hpp"
+#include "sph/boundaries/PeriodicTransform.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -38,31 +39,10 @@ SectorRotation SectorRotation::fromSphProperties(const Dictionary& sphProperties
             "transformType rotational (rotationAxis, rotationCentre, rotationAngle)");
     }
 
-    for (const std::string& key : periodic->keys())
+    if (const std::optional<PeriodicPair> pair = readRotationalPair(sphProperties))
     {
-        if (!periodic->isDict(key)) continue;
-        const Dictionary& side = periodic->subDict(key);
-        const std::string type =
-            side.getWord("transformType", {"rotational", "translational"});
-        if (type != "rotational") continue;
-
-        const Vector3 axis = side.get<Vector3>("rotationAxis");
-        if (axis.norm() == 0)
-        {
-            side.fail("rotationAxis", "the rotation axis must not be the zero vector");
-        }
-        const Vector3 centre =
-            side.getOrDefault<Vector3>("rotationCentre", Vector3::Zero());
-        const double angle = side.get<double>("rotationAngle");
-        if (!(angle > 0 && angle <= 360))
-        {
-            side.fail("rotationAngle",
-                "expected a sector angle in (0, 360] degrees, found "
-              + std::to_string(angle));
-        }
-
-        SectorRotation rotation(axis, centre, angle);
-        rotation.angleWhere_ = side.entry("rotationAngle").where;
+        SectorRotation rotation(pair->axis, pair->centre, pair->angle*180/pi);
+        rotation.angleWhere_ = pair->where;
         return rotation;
     }
 

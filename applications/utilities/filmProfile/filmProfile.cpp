@@ -56,25 +56,6 @@ struct Settings
     sph::scalar maxThicknessError = 0.1;
 };
 
-//- The rotational periodic side's angle [rad].
-sph::scalar sectorAngle(const sph::Dictionary& sphProperties)
-{
-    if (const sph::Dictionary* periodic = sphProperties.findDict("periodic"))
-    {
-        for (const std::string& key : periodic->keys())
-        {
-            if (!periodic->isDict(key)) continue;
-            const sph::Dictionary& side = periodic->subDict(key);
-            if (side.getWord("transformType", {"rotational", "translational"}) == "rotational")
-            {
-                return side.get<double>("rotationAngle")*sph::pi/180;
-            }
-        }
-    }
-    sphProperties.fail("periodic", "filmProfile needs a rotational periodic side (the sector)");
-    return 0;
-}
-
 Settings readSettings(const sph::Application& app)
 {
     const sph::CaseConstants constants = sph::readCaseConstants(app.casePath());
@@ -87,7 +68,11 @@ Settings readSettings(const sph::Application& app)
     sph::FilmSettings& f = s.film;
     f.l0 = constants.l0;
     f.nu = constants.nu;
-    f.sectorAngle = sectorAngle(sphProperties);
+    if (!constants.sector)
+    {
+        sphProperties.fail("periodic", "filmProfile needs a rotational periodic side (the sector)");
+    }
+    f.sectorAngle = constants.sector->angle;
 
     const sph::Dictionary& inflow = sphProperties.subDict("inflow");
     f.centre = inflow.getOrDefault<sph::Vector3>("centre", sph::Vector3::Zero());

@@ -77,36 +77,16 @@ LigamentCountSettings LigamentCountSettings::read
     LigamentCountSettings s;
     s.l0 = l0;
 
-    // The periodic rotation, from the first rotational pair.
+    // The periodic rotation, from the rotational pair.
     Vector3 rotationAxis = Vector3::UnitZ();
     Vector3 rotationCentre = Vector3::Zero();
-    if (const Dictionary* periodic = sphProperties.findDict("periodic"))
+    if (const std::optional<PeriodicPair> pair = readRotationalPair(sphProperties))
     {
-        for (const std::string& key : periodic->keys())
-        {
-            if (!periodic->isDict(key)) continue;
-            const Dictionary& side = periodic->subDict(key);
-            const std::string type =
-                side.getWord("transformType", {"rotational", "translational"});
-            if (type != "rotational") continue;
-            rotationAxis = side.get<Vector3>("rotationAxis");
-            if (!(rotationAxis.norm() > 0))
-            {
-                side.fail("rotationAxis", "the rotation axis must not be the zero vector");
-            }
-            rotationAxis.normalize();
-            rotationCentre = side.getOrDefault<Vector3>("rotationCentre", Vector3::Zero());
-            s.sectorAngle = side.get<double>("rotationAngle");
-            if (!(s.sectorAngle > 0 && s.sectorAngle <= 360))
-            {
-                side.fail("rotationAngle", "expected a sector angle in (0, 360] degrees");
-            }
-            s.periodic = s.sectorAngle < 360;
-            s.sectorRotation.R =
-                Eigen::AngleAxisd(s.sectorAngle*degree, rotationAxis).toRotationMatrix();
-            s.sectorRotation.t = rotationCentre - s.sectorRotation.R*rotationCentre;
-            break;
-        }
+        rotationAxis = pair->axis;
+        rotationCentre = pair->centre;
+        s.sectorAngle = pair->angle/degree;
+        s.periodic = true;
+        s.sectorRotation = pair->forward;
     }
 
     s.rpm = dict.get<double>("rpm");

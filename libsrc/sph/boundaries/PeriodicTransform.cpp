@@ -64,4 +64,16 @@ std::vector<PeriodicPair> readPeriodicPairs
     return pairs;
 }
 
+
+std::optional<PeriodicPair> readRotationalPair(const Dictionary& sphProperties)
+{
+    // Translational pairs are placed from the positions; here they are
+    // read only to be checked, so any placement serves.
+    for (const PeriodicPair& pair : readPeriodicPairs(sphProperties, {}, 1))
+    {
+        if (pair.rotational) return pair;
+    }
+    return std::nullopt;
+}
+
 } // namespace sph

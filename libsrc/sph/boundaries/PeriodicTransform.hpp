@@ -63,6 +63,7 @@ Usage
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -158,5 +159,11 @@ std::vector<PeriodicPair> readPeriodicPairs
     const std::vector<Vector3>& positions,
     scalar l0
 );
+
+//- The rotational pair of sphProperties' `periodic` dictionary (a sector
+//  case's sides), if any: what the post-processors need, without positions
+//  (a rotational pair's sides do not depend on them). The dictionary is
+//  checked as readPeriodicPairs checks it.
+std::optional<PeriodicPair> readRotationalPair(const Dictionary& sphProperties);
 
 } // namespace sph

@@ -54,6 +54,7 @@ CaseConstants CaseConstants::read
     {
         transport.fail("sigma", "the surface tension gamma must be >= 0 (0 switches it off)");
     }
+    c.sector = readRotationalPair(sphProperties);
     if (g)
     {
         c.g = g->get<Vector3>("value");

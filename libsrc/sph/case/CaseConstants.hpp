@@ -4,8 +4,9 @@ Description
     every post-processor: the particle spacing l0 (constant/sphProperties),
     gravity and its ramp time (constant/g), rho0, the kinematic viscosity
     (nu, or mu/rho0) and the surface tension sigma
-    (constant/transportProperties). Errors are sph::IOError naming the
-    file, line and keyword.
+    (constant/transportProperties), and the rotational periodic pair of a
+    sector case (sphProperties' `periodic`, PeriodicTransform.hpp). Errors
+    are sph::IOError naming the file, line and keyword.
 
 Usage
     \verbatim
@@ -19,8 +20,10 @@ Usage
 
 #include "core/dictionary/Dictionary.hpp"
 #include "core/primitives/types.hpp"
+#include "sph/boundaries/PeriodicTransform.hpp"
 
 #include <filesystem>
+#include <optional>
 
 namespace sph
 {
@@ -33,6 +36,8 @@ struct CaseConstants
     scalar rho0 = 0;                    // [kg/m^3], > 0
     scalar nu = 0;                      // [m^2/s]: nu, or mu/rho0
     scalar sigma = 0;                   // [N/m], 0: no surface tension
+    //- The rotational periodic pair (the sector's sides), if any.
+    std::optional<PeriodicPair> sector;
 
     //- g null: no gravity. The solver needs exactly one of nu and mu; a
     //  post-processor (viscosityRequired false) takes neither as 0.
