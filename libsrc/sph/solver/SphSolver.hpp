@@ -3,7 +3,7 @@ Description
     One time step of incompressible SPH by iterative velocity correction,
     on a ParticleCloud, projection-style: explicit forces at x^n, v^n
     (ExplicitForces), fluid v' = v^n + a dt; predictor r* = x^n + v' dt for
-    the fluid, inflow and solid particles on their prescribed paths
+    the fluid, inflow and solid particles on their boundary models' paths
     (Inflow, SolidMotion); nCorrectors velocity corrections at r*
     (DensityCorrector); v^{n+1} = v' + sum v_cr (paper eq. 4). The
     corrections come last, so the state that is written and that the next
@@ -15,8 +15,8 @@ Description
     under gravity; setPreviousDeltaT gives dt0 on a restart. setTime(t)
     sets the optional gravity ramp; relaxInitialState() corrects a set-up
     state off the rest density before the first step; changeParticles(t),
-    after each step, converts, removes and creates particles (Inflow,
-    Sinks). prepareWrite() rebuilds the neighbour lists before a write, so
+    after each step, lets the boundary models convert, create and remove
+    particles (Inflow, Sink). prepareWrite() rebuilds the neighbour lists before a write, so
     that a restart repeats the uninterrupted run bit for bit at the same
     thread count. statistics() holds the density error the last correction
     acted on; wantedDeltaT() is the smallest of the time-step limits.
@@ -35,14 +35,14 @@ Usage
     \endverbatim
     system/sphSolution: nCorrectors, relaxation, densityTolerance,
     freeSurface (DensityCorrector.hpp), guard (InstabilityGuard.hpp),
-    `capillaryTimeStepFactor 0.1;` (the factor of the capillary limit,
-    in (0, 1]; used only when sigma > 0).
+    `capillaryTimeStepFactor 0.1;` (TimeStepLimits.hpp).
     constant/transportProperties: `rho0 998.2; nu 1e-6;` (or `mu 1e-3;`),
     `sigma 0.0728;` with its coefficient (SurfaceTension_Kanaya.hpp).
     constant/g: `value (0 0 -9.81);`, optional `rampTime 0.1;` [s].
     constant/sphProperties: `particleSpacing 1e-3;`, `periodic { ... }`
     (PeriodicTransform.hpp), `solidMotion { ... }` (SolidMotion.hpp),
-    `inflow { ... }` (Inflow.hpp), `sinks { ... }` (Sinks.hpp).
+    `inflow { ... }` (Inflow.hpp), `sinks { ... }` (Sink.hpp): the
+    boundary models (BoundaryModel.hpp), which the solver holds as a list.
 
     \verbatim
     sph::SphSolver solver(cloud, sphSchemes, sphSolution, transport, g, sphProperties);
