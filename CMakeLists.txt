@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.24)    # LINK_LIBRARY:WHOLE_ARCHIVE (libsrc/sph)
 project(sphFoam VERSION 0.1.0 LANGUAGES CXX)
 
 # Release unless asked otherwise: users run this, they do not debug it.

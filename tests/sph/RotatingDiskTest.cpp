@@ -200,7 +200,9 @@ const char* const paperInflow =
     "particleSpacing 1e-4;"
     "inflow { type annularSector; centre (0 0 0); axis (0 0 1); radialRange (0.0306 0.031);"
     " angleRange (0 9); axialRange (0 0.0004); radialVelocity 1.0; rpm 2500; }"
-    "sinks { edge { type beyondRadius; centre (0 0 0); axis (0 0 1); radius 0.031; } }";
+    "sinks { edge { type beyondRadius; centre (0 0 0); axis (0 0 1); radius 0.031; } }"
+    "periodic { sides { transformType rotational; rotationAxis (0 0 1);"
+    " rotationCentre (0 0 0); rotationAngle 9; } }";
 
 } // namespace
 
@@ -214,7 +216,9 @@ TEST(RotatingDisk, inflowCreatesTheSpecifiedFluxOnTheSetupLattice)
     const Dictionary props = Dictionary::fromString(paperInflow, "sphProperties");
     const double l0 = 1e-4;
     const std::vector<Vector3> noPositions;
-    AnnularSectorInflow inflow(props.subDict("inflow"), {props, noPositions, l0, 998.2, 0});
+    const std::optional<PeriodicPair> sector = readRotationalPair(props);
+    ASSERT_TRUE(sector);
+    AnnularSectorInflow inflow(props.subDict("inflow"), {props, noPositions, l0, 998.2, 0, &*sector});
     const std::unique_ptr<Sink> sink = Sink::New("edge", props.subDict("sinks").subDict("edge"));
     EXPECT_EQ(inflow.ringCount(), 48);
     EXPECT_EQ(inflow.layerCount(), 4);
@@ -247,8 +251,8 @@ TEST(RotatingDisk, inflowCreatesTheSpecifiedFluxOnTheSetupLattice)
         sink->changeParticles(cloud, t, changes);
         created += long(changes.created);
         removed += long(changes.removed);
-        // New rings lie inside the 9 degree sector, however far the disk
-        // has turned (they are appended, and sinks remove only fluid).
+        // New rings lie inside the 9 degree periodic sector, however far the
+        // disk has turned (they are appended, and sinks remove only fluid).
         for (std::size_t i = cloud.size() - changes.created; i < cloud.size(); ++i)
         {
             const double theta = std::atan2(cloud.positions[i].y(), cloud.positions[i].x());
@@ -290,6 +294,32 @@ TEST(RotatingDisk, inflowCreatesTheSpecifiedFluxOnTheSetupLattice)
     {
         EXPECT_EQ(count, 48*4) << "ring " << k;
     }
+}
+
+
+TEST(RotatingDisk, inflowRingsAreWrappedOnlyIntoAPeriodicSectorOfTheirOwnAngle)
+{
+    // At t = 1 ms the disk has turned by 15 degrees: a new ring lies in the
+    // 9 degree sector only with periodic sides of that angle.
+    const Dictionary props = Dictionary::fromString(paperInflow, "sphProperties");
+    const std::vector<Vector3> noPositions;
+    const double l0 = 1e-4;
+    const std::optional<PeriodicPair> sector = readRotationalPair(props);
+    ASSERT_TRUE(sector);
+    PeriodicPair other = *sector;
+    other.angle = 18*pi/180;
+    const auto firstAngle = [&](const PeriodicPair* pair)
+    {
+        AnnularSectorInflow inflow(props.subDict("inflow"), {props, noPositions, l0, 998.2, 0, pair});
+        ParticleCloud cloud;
+        inflow.create(cloud, 1e-3);
+        double lo = 10;
+        for (const Vector3& x : cloud.positions) lo = std::min(lo, std::atan2(x.y(), x.x()));
+        return lo*180/pi;
+    };
+    EXPECT_LT(firstAngle(&*sector), 9.0);
+    EXPECT_GT(firstAngle(nullptr), 9.0);
+    EXPECT_GT(firstAngle(&other), 9.0);
 }
 
 

@@ -9,9 +9,11 @@ Description
     fails at the keyword's file and line with the list of valid words.
 
     The constructors take the arguments Args... of the family (usually the
-    model's dictionary first). A library whose models register themselves
-    this way must be linked as an OBJECT library: from a static archive the
-    linker drops object files nothing references, and the models with them.
+    model's dictionary first), which they must not keep: a default model may
+    be built from a temporary empty dictionary. A library whose models
+    register themselves this way is linked as an OBJECT library or whole
+    (libsrc/sph/CMakeLists.txt): from a static archive the linker drops
+    object files nothing references, and the models with them.
 
 Usage
     \verbatim

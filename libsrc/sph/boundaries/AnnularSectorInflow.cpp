@@ -81,6 +81,16 @@ AnnularSectorInflow::AnnularSectorInflow(const Dictionary& dict, const BoundaryC
     }
     omega_ = readAngularSpeed(dict);
 
+    // Wrapping the new rings into the sector is the periodic image only
+    // when the sector is the buffer's: the same angle about the same axis.
+    if (const PeriodicPair* sector = context.sector)
+    {
+        const Vector3 d = centre_ - sector->centre;
+        wrap_ = std::abs(sector->angle - angleSpan_) < 1e-9*angleSpan_
+             && std::abs(std::abs(sector->axis.dot(axis_)) - 1) < 1e-12
+             && (d - d.dot(axis_)*axis_).norm() < 1e-9*l0;
+    }
+
     nRing_ = std::max(1L, std::lround(rIn_*angleSpan_/l0));
     dr_ = scalar(nRing_)*scalar(layers_.size())*l0*l0*l0/(rOut_*angleSpan_*height_);
     if (!(dr_ > 0.5*l0 && dr_ < 2*l0))
@@ -177,12 +187,15 @@ std::size_t AnnularSectorInflow::create(ParticleCloud& cloud, scalar t) const
         {
             for (long j = 0; j < nRing_; ++j)
             {
-                // The ring turns with the disk, but is made inside the
-                // buffer's sector: its periodic image when the sides are
-                // periodic, and never a particle the halo's wrap (one
-                // sector per rebuild) would have to bring back.
-                scalar phase = std::fmod((scalar(j) + 0.5)*step + omega_*t, angleSpan_);
-                if (phase < 0) phase += angleSpan_;
+                // The ring turns with the disk; in a periodic sector its
+                // image inside the sector is made, not a ring that the
+                // halo's wrap (one sector per rebuild) would bring back.
+                scalar phase = (scalar(j) + 0.5)*step + omega_*t;
+                if (wrap_)
+                {
+                    phase = std::fmod(phase, angleSpan_);
+                    if (phase < 0) phase += angleSpan_;
+                }
                 const scalar theta = angleStart_ + phase;
                 const Vector3 er = std::cos(theta)*e1_ + std::sin(theta)*e2_;
                 cloud.push_back(centre_ + z*axis_ + r*er,

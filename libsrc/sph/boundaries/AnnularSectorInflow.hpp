@@ -20,8 +20,11 @@ Description
     one ring spacing dr = n nz l0^3/(rOut theta h) beyond it, and is put
     exactly dr behind that ring, so that the particles cross rOut at the
     volume flux Q = radialVelocity rOut theta h, one per l0^3, at any time
-    step. A restart needs no state of its own: the phase of the creation
-    is the innermost inflow radius, which the written positions hold.
+    step. The ring turns with the disk; when the sides are periodic by a
+    rotation of the buffer's own angle about its axis, it is made inside
+    the sector (its angles modulo the sector), else where the turn puts it.
+    A restart needs no state of its own: the phase of the creation is the
+    innermost inflow radius, which the written positions hold.
 
     See docs/method.md, "13. Inflow and sinks".
 
@@ -48,6 +51,7 @@ Usage
 #pragma once
 
 #include "sph/boundaries/Inflow.hpp"
+#include "sph/boundaries/PeriodicTransform.hpp"
 
 #include <vector>
 
@@ -109,6 +113,7 @@ private:
     scalar dr_ = 0;
     scalar vr_ = 0;
     scalar omega_ = 0;
+    bool wrap_ = false;                 // new rings made inside the periodic sector
 
     scalar radius(const Vector3& x) const;
 };

@@ -13,13 +13,18 @@ namespace sph
 namespace
 {
 
-std::vector<std::unique_ptr<BoundaryModel>> readBoundaries(const BoundaryContext& context)
+std::vector<std::unique_ptr<BoundaryModel>> readBoundaries(BoundaryContext context)
 {
     const Dictionary& props = context.sphProperties;
     std::vector<std::unique_ptr<BoundaryModel>> models;
     if (props.isDict("periodic"))
     {
-        models.push_back(std::make_unique<PeriodicSides>(context));
+        auto sides = std::make_unique<PeriodicSides>(context);
+        for (const PeriodicPair& pair : sides->ghosts()->pairs())
+        {
+            if (pair.rotational) context.sector = &pair;
+        }
+        models.push_back(std::move(sides));
     }
     models.push_back(SolidMotion::New(props));
     if (const Dictionary* inflow = props.findDict("inflow"))

@@ -41,6 +41,7 @@ namespace sph
 {
 
 class PeriodicHalo;
+struct PeriodicPair;
 
 //- What the boundary models' constructors may need besides their
 //  dictionary.
@@ -53,6 +54,9 @@ struct BoundaryContext
     scalar rho0;
     //- The neighbour search radius: how far the periodic copies reach.
     scalar searchRadius;
+    //- The rotational periodic pair, if any (set by BoundaryList for the
+    //  models after the periodic sides).
+    const PeriodicPair* sector = nullptr;
 };
 
 //- What changeParticles() did.

@@ -6,7 +6,7 @@ Description
     word of constant/sphProperties' `inflow` dictionary (one .cpp each):
 
         annularSector   a band of an annular sector on a rotating disk
-                        (AnnularSectorInflow.hpp)
+                        (AnnularSectorInflow.hpp; the default)
 
     Without the dictionary inflow particles keep their own velocity and
     nothing is created.
@@ -26,7 +26,7 @@ public:
     //- The inflow of sphProperties' `inflow` dictionary dict.
     static std::unique_ptr<Inflow> New(const Dictionary& dict, const BoundaryContext& context)
     {
-        return Selection::New(dict, {"type", "inflow", ""}, dict, context);
+        return Selection::New(dict, {"type", "inflow", "annularSector"}, dict, context);
     }
 
     std::optional<ParticleKind> moves() const override { return ParticleKind::inflow; }

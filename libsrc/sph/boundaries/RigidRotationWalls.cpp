@@ -20,10 +20,11 @@ public:
     static constexpr const char* typeName = "rigidRotation";
 
     explicit RigidRotationWalls(const Dictionary& dict)
-    :
-        centre_(dict.getOrDefault<Vector3>("rotationCentre", Vector3::Zero())),
-        omega_(readAngularSpeed(dict)*readDirection(dict, "rotationAxis"))
-    {}
+    {
+        const Vector3 axis = readDirection(dict, "rotationAxis");
+        centre_ = dict.getOrDefault<Vector3>("rotationCentre", Vector3::Zero());
+        omega_ = readAngularSpeed(dict)*axis;
+    }
 
     void start(const Vector3* x, Vector3* u, const std::uint32_t* idx,
                std::size_t n) const override
@@ -60,8 +61,8 @@ public:
     }
 
 private:
-    Vector3 centre_;
-    Vector3 omega_;
+    Vector3 centre_ = Vector3::Zero();
+    Vector3 omega_ = Vector3::Zero();
 };
 
 const SolidMotion::Selection::Add<RigidRotationWalls> addRigidRotationWalls;

@@ -59,8 +59,6 @@ public:
     //- The region `name` of sphProperties' `sinks` dictionary.
     static std::unique_ptr<Sink> New(const std::string& name, const Dictionary& dict);
 
-    const std::string& name() const { return name_; }
-
     //- Whether x is inside the region.
     virtual bool contains(const Vector3& x) const = 0;
 

@@ -141,8 +141,10 @@ ExplicitForces::ExplicitForces
     else if (dict)
     {
         // The options of a switched-off term are not typos.
-        dict->findEntry("wallVelocity");
-        dict->findEntry("laplacianNormalisation");
+        for (const char* key : {"wallVelocity", "laplacianNormalisation", "betaMax", "wallPlanes"})
+        {
+            dict->findEntry(key);
+        }
     }
 }
 

@@ -30,6 +30,16 @@ std::vector<WallPlane> readWallPlanes(const Dictionary& dict)
     return planes;
 }
 
+Viscosity_Morris1997Walls readTerm(const Dictionary& dict, const ViscosityContext& c,
+                                   scalar lambda)
+{
+    // In this order, so that the first error is the same on every compiler.
+    const scalar betaMax = dict.getScalarInRange("betaMax", 1.0, std::nullopt);
+    std::vector<WallPlane> planes = readWallPlanes(dict);
+    return Viscosity_Morris1997Walls(c.nu, c.volume, kernelH(c.kernel), lambda,
+                                     std::move(planes), betaMax);
+}
+
 class ExtrapolatedWallViscosity final : public ViscosityModel
 {
 public:
@@ -37,8 +47,7 @@ public:
 
     ExtrapolatedWallViscosity(const Dictionary& dict, const ViscosityContext& c)
     :
-        term_(c.nu, c.volume, kernelH(c.kernel), laplacianFactor(dict, c), readWallPlanes(dict),
-              dict.getScalarInRange("betaMax", 1.0, std::nullopt))
+        term_(readTerm(dict, c, laplacianFactor(dict, c)))
     {}
 
     void enable(ExplicitForces& forces) const override { forces.enable(term_); }

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <limits>
 #include <tuple>
 
@@ -51,7 +50,7 @@ SphSolver::SphSolver
     }
 
     forces_.setSurfaceTension(tension_, rho0_, l0_, kernel_);
-    // Walls and inflow have the velocities of their motion from the start.
+    // The particles a boundary moves have its motion's velocities from the start.
     boundaries_.start(cloud_);
 }
 

@@ -153,7 +153,6 @@ public:
     void measureFinalDensity(bool measure) { measureFinal_ = measure; }
 
     const Kernel& kernel() const { return kernel_; }
-    const CaseConstants& constants() const { return constants_; }
     scalar l0() const { return l0_; }
     scalar rho0() const { return rho0_; }
     scalar nu() const { return nu_; }
@@ -223,7 +222,7 @@ private:
     bool measureFinal_ = false;
 
     void rebuild();
-    //- The fluid lists as listChecks.hpp sees them.
+    //- The fluid lists as listScans.hpp sees them.
     ListedParticles listed() const;
     void copyIn();
     void copyOut();
