@@ -36,6 +36,8 @@ Usage
 
 #include "core/dictionary/Dictionary.hpp"
 
+#include <cstdlib>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <string>
@@ -58,10 +60,18 @@ public:
     {
         explicit Add(const std::string& word = Type::typeName)
         {
-            table()[word] = [](Args... args) -> std::unique_ptr<Base>
+            const Constructor make = [](Args... args) -> std::unique_ptr<Base>
             {
                 return std::make_unique<Type>(std::forward<Args>(args)...);
             };
+            // Two models under one word would leave one unreachable; this
+            // runs before main, where an exception could not be reported.
+            if (!table().emplace(word, make).second)
+            {
+                std::cerr << "RunTimeSelection: the type word '" << word
+                          << "' is registered twice in one family\n";
+                std::abort();
+            }
         }
     };
 

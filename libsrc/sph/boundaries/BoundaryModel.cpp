@@ -103,7 +103,7 @@ bool BoundaryList::move
 }
 
 
-ParticleChanges BoundaryList::changeParticles(ParticleCloud& cloud, scalar t) const
+ParticleChanges BoundaryList::changeParticles(ParticleCloud& cloud, scalar t)
 {
     ParticleChanges changes;
     for (BoundaryModel* b : changers_)

@@ -111,7 +111,7 @@ public:
     const std::vector<std::unique_ptr<BoundaryModel>>& models() const { return models_; }
 
     //- The periodic copies, or nullptr.
-    PeriodicHalo* ghosts() const { return halo_; }
+    PeriodicHalo* ghosts() { return halo_; }
 
     //- Whether some model creates or removes particles.
     bool changesParticles() const { return !changers_.empty(); }
@@ -124,7 +124,7 @@ public:
     bool move(ParticleKind k, Vector3* x, Vector3* u, const std::uint32_t* idx,
               std::size_t n, scalar dt) const;
 
-    ParticleChanges changeParticles(ParticleCloud& cloud, scalar t) const;
+    ParticleChanges changeParticles(ParticleCloud& cloud, scalar t);
 
 private:
     std::vector<std::unique_ptr<BoundaryModel>> models_;
