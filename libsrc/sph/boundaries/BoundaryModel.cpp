@@ -13,18 +13,13 @@ namespace sph
 namespace
 {
 
-std::vector<std::unique_ptr<BoundaryModel>> readBoundaries(BoundaryContext context)
+std::vector<std::unique_ptr<BoundaryModel>> readBoundaries(const BoundaryContext& context)
 {
     const Dictionary& props = context.sphProperties;
     std::vector<std::unique_ptr<BoundaryModel>> models;
     if (props.isDict("periodic"))
     {
-        auto sides = std::make_unique<PeriodicSides>(context);
-        for (const PeriodicPair& pair : sides->ghosts()->pairs())
-        {
-            if (pair.rotational) context.sector = &pair;
-        }
-        models.push_back(std::move(sides));
+        models.push_back(std::make_unique<PeriodicSides>(context));
     }
     models.push_back(SolidMotion::New(props));
     if (const Dictionary* inflow = props.findDict("inflow"))

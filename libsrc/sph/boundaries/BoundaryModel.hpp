@@ -54,8 +54,7 @@ struct BoundaryContext
     scalar rho0;
     //- The neighbour search radius: how far the periodic copies reach.
     scalar searchRadius;
-    //- The rotational periodic pair, if any (set by BoundaryList for the
-    //  models after the periodic sides).
+    //- The rotational periodic pair, if any (CaseConstants::sector).
     const PeriodicPair* sector = nullptr;
 };
 

@@ -26,21 +26,23 @@ SphSolver::SphSolver
     cloud_(cloud),
     profiler_(profiler),
     constants_(CaseConstants::read(sphProperties, transportProperties, &g)),
-    l0_(constants_.l0),
-    rho0_(constants_.rho0),
-    nu_(constants_.nu),
-    kernel_(selectKernel(sphSchemes, l0_)),
+    kernel_(selectKernel(sphSchemes, constants_.l0)),
     support_(kernelSupport(kernel_)),
-    tension_(SurfaceTensionSettings::read(transportProperties, sphSchemes, kernel_, l0_)),
+    tension_
+    (
+        SurfaceTensionSettings::read(transportProperties, sphSchemes, kernel_, constants_.l0)
+    ),
     limits_(sphSolution, constants_, kernel_, cloud.positions),
-    corrector_(sphSolution, kernel_, l0_, rho0_),
-    forces_(constants_.g, nu_, corrector_.mass()/rho0_, kernel_, l0_,
+    corrector_(sphSolution, kernel_, constants_.l0, constants_.rho0),
+    forces_(constants_.g, constants_.nu, corrector_.mass()/constants_.rho0, kernel_, constants_.l0,
             sphSchemes.findDict("viscosity")),
     fluidLists_(NeighbourList::readSkin(sphSchemes)),
     solidLists_(fluidLists_.skinFraction()),
     boundaries_
     ({
-        sphProperties, cloud.positions, l0_, rho0_, support_*(1 + fluidLists_.skinFraction())
+        sphProperties, cloud.positions, constants_.l0, constants_.rho0,
+        support_*(1 + fluidLists_.skinFraction()),
+        constants_.sector ? &*constants_.sector : nullptr
     }),
     halo_(boundaries_.ghosts())
 {
@@ -49,7 +51,7 @@ SphSolver::SphSolver
         throw Error("too many particles for 32-bit particle indices");
     }
 
-    forces_.setSurfaceTension(tension_, rho0_, l0_, kernel_);
+    forces_.setSurfaceTension(tension_, constants_.rho0, constants_.l0, kernel_);
     // The particles a boundary moves have its motion's velocities from the start.
     boundaries_.start(cloud_);
 }
@@ -142,7 +144,7 @@ void SphSolver::rebuild()
     updateGhosts(x_, true);
 
     fluidLists_.build(x_.data(), nAll, fluidTargets_.data(), fluidTargets_.size(), support_);
-    separateCoincident(listed(), l0_, x_.data(), cloud_.positions.data(), coincident_);
+    separateCoincident(listed(), constants_.l0, x_.data(), cloud_.positions.data(), coincident_);
 
     if (forces_.needsAttractionWeights())
     {
@@ -155,11 +157,11 @@ void SphSolver::rebuild()
     findVisibleSolids(listed(), fluidTargets_.size(), solids_, seen_, visibleSolids_);
     for (const std::uint32_t s : solids_)
     {
-        if (!seen_[s]) rho_[s] = rho0_;     // never summed: reported as at rest
+        if (!seen_[s]) rho_[s] = constants_.rho0;     // never summed: reported as at rest
     }
     solidLists_.buildOnGridOf(fluidLists_, x_.data(), visibleSolids_.data(), visibleSolids_.size());
 
-    if (!built_) warnThinWalls(listed(), l0_, support_);
+    if (!built_) warnThinWalls(listed(), constants_.l0, support_);
     built_ = true;
     particlesChanged_ = false;
 }

@@ -153,9 +153,9 @@ public:
     void measureFinalDensity(bool measure) { measureFinal_ = measure; }
 
     const Kernel& kernel() const { return kernel_; }
-    scalar l0() const { return l0_; }
-    scalar rho0() const { return rho0_; }
-    scalar nu() const { return nu_; }
+    scalar l0() const { return constants_.l0; }
+    scalar rho0() const { return constants_.rho0; }
+    scalar nu() const { return constants_.nu; }
     //- Surface tension gamma (0: off).
     scalar sigma() const { return tension_.sigma; }
     const SurfaceTensionSettings& surfaceTension() const { return tension_; }
@@ -181,9 +181,6 @@ private:
     Profiler* profiler_;
 
     CaseConstants constants_;
-    scalar l0_;
-    scalar rho0_;
-    scalar nu_;
     Kernel kernel_;
     scalar support_;
     SurfaceTensionSettings tension_;
