@@ -219,7 +219,7 @@ TEST(RotatingDisk, inflowCreatesTheSpecifiedFluxOnTheSetupLattice)
     const std::optional<PeriodicPair> sector = readRotationalPair(props);
     ASSERT_TRUE(sector);
     AnnularSectorInflow inflow(props.subDict("inflow"), {props, noPositions, l0, 998.2, 0, &*sector});
-    const std::unique_ptr<Sink> sink = Sink::New("edge", props.subDict("sinks").subDict("edge"));
+    Sinks sinks(props.subDict("sinks"));
     EXPECT_EQ(inflow.ringCount(), 48);
     EXPECT_EQ(inflow.layerCount(), 4);
     EXPECT_NEAR(inflow.innerRadius(), 0.03065, 1e-12);
@@ -248,7 +248,7 @@ TEST(RotatingDisk, inflowCreatesTheSpecifiedFluxOnTheSetupLattice)
         t += dt;
         ParticleChanges changes;
         inflow.changeParticles(cloud, t, changes);
-        sink->changeParticles(cloud, t, changes);
+        sinks.changeParticles(cloud, t, changes);
         created += long(changes.created);
         removed += long(changes.removed);
         // New rings lie inside the 9 degree periodic sector, however far the
@@ -342,11 +342,7 @@ TEST(RotatingDisk, sinkRegionsRemoveOnlyFluidInside)
     cloud.push_back(Vector3(0, 11, 100), Vector3::Zero(), 1, ParticleKind::inflow);     // kept
     cloud.push_back(Vector3(-1.5, 0, 0), Vector3::Zero(), 1, ParticleKind::fluid);      // kept
     ParticleChanges changes;
-    const Dictionary& sinks = props.subDict("sinks");
-    for (const std::string& name : sinks.keys())
-    {
-        Sink::New(name, sinks.subDict(name))->changeParticles(cloud, 0, changes);
-    }
+    Sinks(props.subDict("sinks")).changeParticles(cloud, 0, changes);
     EXPECT_EQ(changes.removed, 3u);
     ASSERT_EQ(cloud.size(), 4u);
     EXPECT_EQ(cloud.origId, (std::vector<label>{1, 3, 5, 6}));

@@ -28,15 +28,7 @@ std::vector<std::unique_ptr<BoundaryModel>> readBoundaries(const BoundaryContext
     }
     if (const Dictionary* sinks = props.findDict("sinks"))
     {
-        for (const std::string& name : sinks->keys())
-        {
-            if (!sinks->isDict(name))
-            {
-                sinks->fail(name, "expected a sub-dictionary { type ...; }, types: "
-                                  + Sink::Selection::wordList());
-            }
-            models.push_back(Sink::New(name, sinks->subDict(name)));
-        }
+        models.push_back(std::make_unique<Sinks>(*sinks));
     }
     return models;
 }

@@ -2,8 +2,8 @@
 Description
     Regions that remove the fluid particles entering them: liquid that has
     flown far from the disk costs particles and tells nothing more. Each
-    region is a boundary model (BoundaryModel.hpp) chosen by its `type`
-    word, one .cpp each:
+    region is chosen by its `type` word, one .cpp each; together they are
+    one boundary model (Sinks, BoundaryModel.hpp):
 
         box             inside the box min..max
         cylinderShell   distance from the axis in radialRange and axial
@@ -50,7 +50,8 @@ Usage
 namespace sph
 {
 
-class Sink : public BoundaryModel
+//- One region, chosen by its type word.
+class Sink
 {
 public:
     //- Constructors take the region's name and dictionary.
@@ -59,21 +60,36 @@ public:
     //- The region `name` of sphProperties' `sinks` dictionary.
     static std::unique_ptr<Sink> New(const std::string& name, const Dictionary& dict);
 
+    virtual ~Sink() = default;
+
+    const std::string& name() const { return name_; }
+
     //- Whether x is inside the region.
     virtual bool contains(const Vector3& x) const = 0;
-
-    bool changesParticles() const override { return true; }
-
-    //- Removes the fluid particles inside.
-    void changeParticles(ParticleCloud& cloud, scalar t, ParticleChanges& changes) override;
-
-    void report(std::ostream& os) const override;
 
 protected:
     explicit Sink(const std::string& name) : name_(name) {}
 
 private:
     std::string name_;
+};
+
+//- All the regions of sphProperties' `sinks` dictionary as one boundary
+//  model: one pass over the particles and one erase a step.
+class Sinks final : public BoundaryModel
+{
+public:
+    explicit Sinks(const Dictionary& sinksDict);
+
+    bool changesParticles() const override { return true; }
+
+    //- Removes the fluid particles inside any region.
+    void changeParticles(ParticleCloud& cloud, scalar t, ParticleChanges& changes) override;
+
+    void report(std::ostream& os) const override;
+
+private:
+    std::vector<std::unique_ptr<Sink>> regions_;
     std::vector<bool> remove_;      // kept: erase() masks without allocating
 };
 
