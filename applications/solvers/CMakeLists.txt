@@ -1,2 +1,2 @@
 add_executable(sphFoam sphFoam/sphFoam.cpp)
-target_link_libraries(sphFoam PRIVATE sphPhysics)
+target_link_libraries(sphFoam PRIVATE sphPhysics sphFunctionObjects)

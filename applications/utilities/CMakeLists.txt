@@ -1,6 +1,9 @@
 add_executable(particleSetup particleSetup/particleSetup.cpp)
 target_link_libraries(particleSetup PRIVATE sphSetup)
 
+add_executable(postProcess postProcess/postProcess.cpp)
+target_link_libraries(postProcess PRIVATE sphFunctionObjects)
+
 add_executable(vtkExport vtkExport/vtkExport.cpp)
 target_link_libraries(vtkExport PRIVATE sphVtkIO)
 
@@ -14,7 +17,7 @@ add_executable(hydrostaticCheck hydrostaticCheck/hydrostaticCheck.cpp)
 target_link_libraries(hydrostaticCheck PRIVATE sphPost)
 
 add_executable(ligamentCount ligamentCount/ligamentCount.cpp)
-target_link_libraries(ligamentCount PRIVATE sphPost)
+target_link_libraries(ligamentCount PRIVATE sphFunctionObjects)
 
 add_executable(calibrateSurfaceTension calibrateSurfaceTension/calibrateSurfaceTension.cpp)
 target_link_libraries(calibrateSurfaceTension PRIVATE sphCalibration sphSetup)
@@ -23,7 +26,7 @@ add_executable(dropletOscillation dropletOscillation/dropletOscillation.cpp)
 target_link_libraries(dropletOscillation PRIVATE sphPost)
 
 add_executable(filmProfile filmProfile/filmProfile.cpp)
-target_link_libraries(filmProfile PRIVATE sphPost)
+target_link_libraries(filmProfile PRIVATE sphFunctionObjects)
 
 add_executable(jetBreakup jetBreakup/jetBreakup.cpp)
 target_link_libraries(jetBreakup PRIVATE sphPost)

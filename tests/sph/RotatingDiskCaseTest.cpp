@@ -196,3 +196,76 @@ TEST(RotatingDiskCase, oneAndTwoThreadsAgreeWithSurfaceTensionInflowAndSinks)
     }
     EXPECT_LE(maxDiff, 1e-13*0.001);
 }
+
+
+TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWrittenTimes)
+{
+    // controlDict's functions run on the particles in memory: at the
+    // written times they see what postProcess reads back (binary, 17
+    // digits), so the film's tables agree to the last digit; timeStep and
+    // runTime controls pick their steps; an object that fails mid-run is
+    // switched off and the run goes on with its rows so far kept.
+    ASSERT_TRUE(fs::exists(sphFoam)) << "build sphFoam first: " << sphFoam;
+    test::TemporaryDirectory tmp("rotatingDiskFunctions");
+    const fs::path dir = tmp.path()/"case";
+    writeCase(dir);
+    std::ofstream(dir/"system"/"controlDict", std::ios::app)
+        << "functions {"
+           " film { type filmProfile; radialRange (0.031 0.035); binWidth 1;"
+           " heightRange (0 0.004); }"
+           " ligamentCount { type ligamentCount; }"
+           " everyFifthStep { type ligamentCount; writeControl timeStep; writeInterval 5; }"
+           " everyMillisecond { type ligamentCount; writeControl runTime; writeInterval 0.001; }"
+           " failing { type ligamentCount; writeControl writeTime; writeInterval 2; } }\n";
+    // A file where the failing object's second table must go.
+    fs::create_directories(dir/"postProcessing"/"failing");
+    test::writeText(dir/"postProcessing"/"failing"/"0.002", "in the way\n");
+    ASSERT_EQ(runSolver(dir), 0) << test::readText(dir/"log.sphFoam");
+    const std::string log = test::readText(dir/"log.sphFoam");
+    EXPECT_NE(log.find("function object failing failed at time 0.002"), std::string::npos) << log;
+
+    test::writeText(dir/"system"/"filmProfileDict",
+                    "radialRange (0.031 0.035); binWidth 1; heightRange (0 0.004);");
+    ASSERT_EQ(test::runApplication("postProcess", dir, "-func filmProfile -func ligamentCount"
+                                   " -noZero"), 0) << test::readText(dir/"log.postProcess");
+    for (const char* t : {"0.0005", "0.001", "0.0015", "0.002"})
+    {
+        const std::string table = test::readText(dir/"postProcessing"/"film"/t/"filmProfile.dat");
+        EXPECT_EQ(table, test::readText(dir/"postProcessing"/"filmProfile"/t/"filmProfile.dat"))
+            << "time " << t;
+        EXPECT_GE(readTable(dir/"postProcessing"/"film"/t/"filmProfile.dat").size(), 4u) << table;
+    }
+    const auto duringSolve = readTable(dir/"postProcessing"/"ligamentCount"/"0"
+                                       /"ligamentCount.dat");
+    ASSERT_EQ(duringSolve.size(), 4u);
+    EXPECT_EQ(readTable(dir/"postProcessing"/"ligamentCount"/"0.0005"/"ligamentCount.dat"),
+              duringSolve);
+
+    // The solver as postProcess, on one time.
+    ASSERT_EQ(test::runApplication("sphFoam", dir, "-postProcess -func ligamentCount -time 0.002"),
+              0) << test::readText(dir/"log.sphFoam");
+    const auto latest = readTable(dir/"postProcessing"/"ligamentCount"/"0.002"
+                                  /"ligamentCount.dat");
+    ASSERT_EQ(latest.size(), 1u);
+    EXPECT_EQ(latest[0], duringSolve.back());
+
+    const auto fifth = readTable(dir/"postProcessing"/"everyFifthStep"/"0"/"ligamentCount.dat");
+    const std::size_t steps = std::stoul(log.substr(log.find(": ", log.find("End at time")) + 2));
+    EXPECT_EQ(fifth.size(), steps/5) << steps << " steps";
+    const auto everyMs = readTable(dir/"postProcessing"/"everyMillisecond"/"0"
+                                   /"ligamentCount.dat");
+    ASSERT_EQ(everyMs.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+        EXPECT_GE(everyMs[k][0], 0.001*double(k + 1) - 1e-12);
+        EXPECT_LT(everyMs[k][0], 0.001*double(k + 1) + 2.5e-5) << "not the first step after it";
+    }
+    const auto failing = readTable(dir/"postProcessing"/"failing"/"0"/"ligamentCount.dat");
+    ASSERT_EQ(failing.size(), 1u);
+    EXPECT_EQ(failing[0], duringSolve[1]);
+
+    // A name that is neither an entry nor a type: the types are listed.
+    EXPECT_EQ(test::runApplication("postProcess", dir, "-func ligamentCuont"), 1);
+    EXPECT_NE(test::readText(dir/"log.postProcess").find("types: filmProfile ligamentCount"),
+              std::string::npos) << test::readText(dir/"log.postProcess");
+}

@@ -10,6 +10,11 @@ Description
     folder when the run goes unstable (exit status 1; the last good time
     folder stays).
 
+    The function objects of controlDict's `functions { }` run after the
+    steps they ask for (libsrc/functionObjects/FunctionObjectList.hpp);
+    with -postProcess sphFoam solves nothing and runs them on the written
+    times instead, as the postProcess application does.
+
     The log: progress lines every logInterval steps (time, deltaT, particle
     count, density error after the last correction, steps per second,
     elapsed and remaining wall time), and at the end the totals and where
@@ -17,6 +22,7 @@ Description
 
 Usage
     sphFoam [-case DIR]
+    sphFoam -postProcess [-func NAME ...] [-time RANGES | -latestTime] [-check]
 
     Reads system/controlDict (RunTime.hpp), system/sphSchemes,
     system/sphSolution (DensityCorrector.hpp, InstabilityGuard.hpp),
@@ -31,6 +37,8 @@ Usage
 #include "core/io/TimeFolder.hpp"
 #include "core/time/Profiler.hpp"
 #include "core/time/RunTime.hpp"
+#include "functionObjects/FunctionObjectList.hpp"
+#include "functionObjects/postProcess.hpp"
 #include "sph/boundaries/ParticleAccounting.hpp"
 #include "sph/guard/InstabilityGuard.hpp"
 #include "sph/solver/SphSolver.hpp"
@@ -116,6 +124,18 @@ void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
 
 void run(sph::Application& app)
 {
+    if (app.found("postProcess"))
+    {
+        sph::postProcess(app);
+        return;
+    }
+    for (const char* option : {"func", "check", "time", "latestTime", "noZero"})
+    {
+        if (app.found(option))
+        {
+            throw sph::Error(std::string("-") + option + " is an option of -postProcess");
+        }
+    }
     const fs::path& caseDir = app.casePath();
     sph::removeIncompleteTimeFolders(caseDir);
 
@@ -179,6 +199,11 @@ void run(sph::Application& app)
     sph::reportUnused(sphSolution);
     sph::reportUnused(g);
 
+    const sph::FunctionObject::Context context{caseDir, runTime.startTimeName(), cloud.name(),
+                                               runTime.writeOptions()};
+    sph::FunctionObjectList functions(sph::Dictionary::fromFile(caseDir/"system"/"controlDict"),
+                                      context);
+
     std::cout << "\nStarting time loop\n\n" << std::flush;
     sph::ProgressMeter progress(runTime.value(), runTime.endTime(), runTime.timeIndex());
     const long firstStep = runTime.timeIndex();
@@ -235,6 +260,12 @@ void run(sph::Application& app)
                 std::cout << ledger->line(cloud) << std::flush;
             }
         }
+        if (!functions.empty())
+        {
+            auto timer = profiler.scope(sph::Phase::functionObjects);
+            functions.execute(cloud, runTime.timeIndex(), {runTime.value(), runTime.timeName()},
+                              runTime.writeTime());
+        }
 
         if (runTime.timeIndex() % runTime.logInterval() == 0 || !runTime.run())
         {
@@ -249,6 +280,8 @@ void run(sph::Application& app)
                       << std::flush;
         }
     }
+
+    functions.end();
 
     const long steps = runTime.timeIndex() - firstStep;
     const double elapsed = profiler.elapsed();
@@ -270,5 +303,8 @@ int main(int argc, char* argv[])
         "sphFoam",
         "Incompressible SPH by iterative velocity correction: run the case's time loop"
     );
+    app.options().add_options()
+        ("postProcess", "run the function objects on written times instead of solving");
+    sph::addPostProcessOptions(app);
     return app.run(argc, argv, run);
 }

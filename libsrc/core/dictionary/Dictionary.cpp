@@ -401,7 +401,8 @@ Dictionary::Dictionary(const Dictionary& other)
     entries_(other.entries_),
     header_(other.header_ ? std::make_shared<Dictionary>(*other.header_) : nullptr),
     queried_(other.queried_),
-    read_(other.read_)
+    read_(other.read_),
+    elsewhere_(other.elsewhere_)
 {
     for (Entry& e : entries_)
     {
@@ -421,7 +422,8 @@ Dictionary::Dictionary(Dictionary&& other) noexcept
     entries_(std::move(other.entries_)),
     header_(std::move(other.header_)),
     queried_(std::move(other.queried_)),
-    read_(std::move(other.read_))
+    read_(std::move(other.read_)),
+    elsewhere_(std::move(other.elsewhere_))
 {
     reparent();
 }
@@ -448,6 +450,7 @@ Dictionary& Dictionary::operator=(Dictionary&& other) noexcept
         header_ = std::move(other.header_);
         queried_ = std::move(other.queried_);
         read_ = std::move(other.read_);
+        elsewhere_ = std::move(other.elsewhere_);
         reparent();
     }
     return *this;
@@ -679,6 +682,7 @@ std::vector<Dictionary::Unused> Dictionary::unusedEntries() const
     std::vector<Unused> result;
     for (const Entry& e : entries_)
     {
+        if (elsewhere_.count(e.keyword)) continue;
         if (!read_.count(e.keyword))
         {
             result.push_back({e.where, name_, e.keyword, closestKeyword(e.keyword, queried_, 3)});

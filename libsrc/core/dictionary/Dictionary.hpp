@@ -170,6 +170,10 @@ public:
     //- Entries (recursively) that no look-up touched. FoamFile is exempt.
     std::vector<Unused> unusedEntries() const;
 
+    //- keyword and what it holds are another reader's (controlDict's
+    //  functions): never reported unused here.
+    void readElsewhere(const std::string& keyword) const { elsewhere_.insert(keyword); }
+
     // Building (used by the parser and by code that writes dictionaries)
 
     //- Append or replace an entry; returns it.
@@ -189,6 +193,7 @@ private:
     // Look-up bookkeeping for the unused-keyword report.
     mutable std::set<std::string> queried_;
     mutable std::set<std::string> read_;
+    mutable std::set<std::string> elsewhere_;
 
     const Entry* lookup(const std::string& keyword) const;
     void reparent();

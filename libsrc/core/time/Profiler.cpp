@@ -34,6 +34,7 @@ const char* phaseName(Phase p)
         case Phase::corrections:     return "corrections";
         case Phase::forces:          return "forces";
         case Phase::io:              return "I/O";
+        case Phase::functionObjects: return "function objects";
         case Phase::other:           return "other";
         case Phase::nPhases:         break;
     }

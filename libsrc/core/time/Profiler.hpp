@@ -76,11 +76,13 @@ enum class Phase
     corrections,
     forces,
     io,
+    functionObjects,
     other,
     nPhases
 };
 
-//- "neighbour search", "density", "corrections", "forces", "I/O", "other".
+//- "neighbour search", "density", "corrections", "forces", "I/O",
+//  "function objects", "other".
 const char* phaseName(Phase p);
 
 //- "h:mm:ss" (and days as "Nd h:mm:ss" beyond 24 h); "-" when not finite.

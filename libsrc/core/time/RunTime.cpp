@@ -130,6 +130,7 @@ RunTime::Controls RunTime::readControls(const Dictionary& dict)
     // Read so that it is not reported as unused; any application name is
     // accepted (a case may be shared by several solvers).
     dict.getOrDefault<std::string>("application", "sphFoam");
+    dict.readElsewhere("functions");
     c.latestTime =
         dict.getWord("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime";
     c.startTime = dict.getOrDefault<double>("startTime", 0);

@@ -19,15 +19,17 @@ PostProcessingFile::PostProcessingFile
     const std::string& startTime,
     const std::string& fileName,
     std::vector<std::string> columns,
-    int precision
+    int precision,
+    Writing writing
 )
 :
     path_(caseDir/"postProcessing"/tool/startTime/fileName),
-    tmp_(path_.parent_path()/("." + fileName + ".writing")),
+    tmp_(writing == Writing::whole ? path_.parent_path()/("." + fileName + ".writing") : path_),
     columns_(std::move(columns)),
     precision_(precision),
     // Room for the sign, "d.", the digits and "e-308", and for the names.
-    width_(precision + 8)
+    width_(precision + 8),
+    writing_(writing)
 {
     for (const std::string& c : columns_)
     {
@@ -46,6 +48,11 @@ PostProcessingFile::PostProcessingFile
 PostProcessingFile::~PostProcessingFile()
 {
     if (closed_) return;
+    if (writing_ == Writing::rowByRow)
+    {
+        os_.close();
+        return;
+    }
     // A table abandoned by an error is removed, not left half-written.
     os_.close();
     std::error_code ignored;
@@ -85,6 +92,7 @@ void PostProcessingFile::row(const std::vector<double>& values)
         os_ << std::setw(width_) << v;
     }
     os_ << '\n';
+    if (writing_ == Writing::rowByRow) os_.flush();
 }
 
 void PostProcessingFile::close()
@@ -95,6 +103,11 @@ void PostProcessingFile::close()
     if (!os_)
     {
         throw Error("cannot write " + path_.string());
+    }
+    if (writing_ == Writing::rowByRow)
+    {
+        closed_ = true;
+        return;
     }
     std::error_code ec;
     std::filesystem::rename(tmp_, path_, ec);

@@ -6,8 +6,10 @@ Description
     columns, then one row of numbers per line, columns aligned, so that
     gnuplot, numpy.loadtxt and a spreadsheet all read it.
 
-    The file is written under a temporary name and renamed when closed, so
-    a plot never reads half a table.
+    A table of one time is written under a temporary name and renamed when
+    closed, so a plot never reads half a table; a table that grows during
+    a run (rowByRow: a function object's time series) is written in place,
+    each row flushed, and kept whatever ends the run.
 
 Usage
     \verbatim
@@ -31,9 +33,12 @@ namespace sph
 class PostProcessingFile
 {
 public:
+    enum class Writing { whole, rowByRow };
+
     PostProcessingFile(const std::filesystem::path& caseDir, const std::string& tool,
                        const std::string& startTime, const std::string& fileName,
-                       std::vector<std::string> columns, int precision = 8);
+                       std::vector<std::string> columns, int precision = 8,
+                       Writing writing = Writing::whole);
     ~PostProcessingFile();
 
     PostProcessingFile(const PostProcessingFile&) = delete;
@@ -57,6 +62,7 @@ private:
     std::vector<std::string> columns_;
     int precision_;
     int width_;
+    Writing writing_;
     bool headerWritten_ = false;
     bool closed_ = false;
 

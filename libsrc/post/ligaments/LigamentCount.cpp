@@ -71,7 +71,8 @@ LigamentCountSettings LigamentCountSettings::read
 (
     const Dictionary& dict,
     const Dictionary& sphProperties,
-    scalar l0
+    scalar l0,
+    std::optional<scalar> diskRpm
 )
 {
     LigamentCountSettings s;
@@ -89,7 +90,12 @@ LigamentCountSettings LigamentCountSettings::read
         s.sectorRotation = pair->forward;
     }
 
-    s.rpm = dict.get<double>("rpm");
+    if (!diskRpm && !dict.found("rpm"))
+    {
+        dict.fail("rpm", "the disk speed (for t/T) is needed: give rpm, or turn the walls"
+                  " with solidMotion { type rigidRotation; } in constant/sphProperties");
+    }
+    s.rpm = diskRpm && !dict.found("rpm") ? *diskRpm : dict.get<double>("rpm");
     if (!(s.rpm > 0)) dict.fail("rpm", "expected the disk speed in rpm, > 0");
 
     s.axis = dict.getOrDefault<Vector3>("axis", rotationAxis);

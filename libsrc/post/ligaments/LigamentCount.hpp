@@ -51,9 +51,11 @@ Description
     liquid), 0 film, 1 ligament, 2 drop, 3 stray.
 
 Usage
-    system/ligamentCountDict (every entry but rpm optional):
+    system/ligamentCountDict, or the ligamentCount entry of controlDict's
+    functions (every entry optional):
     \verbatim
-    rpm                 2500;       // disk speed, for t/T (T = 60/rpm)
+    rpm                 2500;       // disk speed, for t/T (T = 60/rpm); default:
+                                    // the walls' rigidRotation in sphProperties
     axis                (0 0 1);    // default: periodic rotationAxis, else (0 0 1)
     centre              (0 0 0);    // default: periodic rotationCentre, else (0 0 0)
     referenceDirection  (1 0 0);    // angle 0
@@ -85,6 +87,7 @@ Usage
 #include "sph/boundaries/PeriodicTransform.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace sph
@@ -114,9 +117,11 @@ struct LigamentCountSettings
     RigidTransform sectorRotation;
 
     //- Read ligamentCountDict and the periodic sides of sphProperties;
-    //  IOError on a bad value, naming file, line and keyword.
+    //  diskRpm, the walls' speed, is the default of `rpm`. IOError on a
+    //  bad value, naming file, line and keyword.
     static LigamentCountSettings read(const Dictionary& dict,
-                                      const Dictionary& sphProperties, scalar l0);
+                                      const Dictionary& sphProperties, scalar l0,
+                                      std::optional<scalar> diskRpm = std::nullopt);
 };
 
 struct Ligament

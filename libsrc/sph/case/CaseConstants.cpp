@@ -1,5 +1,7 @@
 #include "sph/case/CaseConstants.hpp"
 
+#include "core/dictionary/readEntries.hpp"
+
 namespace sph
 {
 
@@ -55,6 +57,12 @@ CaseConstants CaseConstants::read
         transport.fail("sigma", "the surface tension gamma must be >= 0 (0 switches it off)");
     }
     c.sector = readRotationalPair(sphProperties);
+    const Dictionary* motion = sphProperties.findDict("solidMotion");
+    if (motion && motion->getOrDefault<std::string>("type", "") == "rigidRotation")
+    {
+        c.disk = Rotation{motion->getOrDefault<Vector3>("rotationCentre", Vector3::Zero()),
+                          readDirection(*motion, "rotationAxis"), readAngularSpeed(*motion)};
+    }
     if (g)
     {
         c.g = g->get<Vector3>("value");

@@ -4,8 +4,10 @@ Description
     every post-processor: the particle spacing l0 (constant/sphProperties),
     gravity and its ramp time (constant/g), rho0, the kinematic viscosity
     (nu, or mu/rho0) and the surface tension sigma
-    (constant/transportProperties), and the rotational periodic pair of a
-    sector case (sphProperties' `periodic`, PeriodicTransform.hpp). Errors
+    (constant/transportProperties), the rotational periodic pair of a
+    sector case (sphProperties' `periodic`, PeriodicTransform.hpp) and the
+    disk: the walls' rigid rotation (`solidMotion { type rigidRotation; }`,
+    its axis, centre and speed). Errors
     are sph::IOError naming the file, line and keyword.
 
 Usage
@@ -38,6 +40,15 @@ struct CaseConstants
     scalar sigma = 0;                   // [N/m], 0: no surface tension
     //- The rotational periodic pair (the sector's sides), if any.
     std::optional<PeriodicPair> sector;
+
+    struct Rotation
+    {
+        Vector3 centre;
+        Vector3 axis;                   // unit
+        scalar omega;                   // [rad/s]
+    };
+    //- The solid particles' rigid rotation (the disk), if they turn.
+    std::optional<Rotation> disk;
 
     //- g null: no gravity. The solver needs exactly one of nu and mu; a
     //  post-processor (viscosityRequired false) takes neither as 0.

@@ -1,0 +1,189 @@
+#include "functionObjects/FunctionObjectList.hpp"
+
+#include "core/error/error.hpp"
+
+#include <cmath>
+#include <iostream>
+
+namespace fs = std::filesystem;
+
+namespace sph
+{
+
+namespace
+{
+
+// Multiples of interval passed at time t; the tolerance keeps a step that
+// lands on a multiple up to round-off from being counted late.
+long multiplesPassed(double t, double interval)
+{
+    return long(std::floor(t/interval + 1e-9));
+}
+
+} // namespace
+
+FunctionObjectList::FunctionObjectList
+(
+    const Dictionary& controlDict,
+    const FunctionObject::Context& context
+)
+{
+    const Dictionary* functions = controlDict.findDict("functions");
+    if (!functions) return;
+    for (const std::string& name : functions->keys())
+    {
+        if (!functions->isDict(name))
+        {
+            functions->fail(name, "expected a function object's dictionary { type ...; }");
+        }
+        add(name, functions->subDict(name), context);
+    }
+}
+
+FunctionObjectList::FunctionObjectList
+(
+    const Dictionary& controlDict,
+    const std::vector<std::string>& names,
+    const FunctionObject::Context& context,
+    const std::function<void(Dictionary&)>& amend
+)
+{
+    const Dictionary* functions = controlDict.findDict("functions");
+    for (const std::string& name : names)
+    {
+        if (functions && functions->isDict(name))
+        {
+            Dictionary dict = functions->subDict(name);
+            if (amend) amend(dict);
+            add(name, dict, context);
+            continue;
+        }
+        const fs::path file = context.caseDir/"system"/(name + "Dict");
+        Dictionary dict = fs::exists(file) ? Dictionary::fromFile(file) : Dictionary(name);
+        if (!FunctionObject::Selection::find(dict.getOrDefault<std::string>("type", name)))
+        {
+            throw Error("-func " + name + ": neither an entry of controlDict's functions nor a"
+                        " function object type; types: "
+                        + FunctionObject::Selection::wordList());
+        }
+        if (amend) amend(dict);
+        Entry e;
+        try
+        {
+            e.object = FunctionObject::New(name, dict, context, name);
+        }
+        catch (const Error& err)
+        {
+            if (fs::exists(file)) throw;
+            throw Error(std::string(err.what()) + " (" + name + " read its defaults: the case has"
+                        " neither " + file.lexically_relative(context.caseDir).string()
+                        + " nor an entry " + name + " in controlDict's functions)");
+        }
+        reportUnused(dict);
+        entries_.push_back(std::move(e));
+    }
+}
+
+void FunctionObjectList::add
+(
+    const std::string& name,
+    const Dictionary& dict,
+    const FunctionObject::Context& context
+)
+{
+    Entry e;
+    const std::string control =
+        dict.getWord("writeControl", {"timeStep", "writeTime", "runTime"}, "writeTime");
+    e.control = control == "timeStep" ? Control::timeStep
+              : control == "runTime" ? Control::runTime : Control::writeTime;
+    e.interval = dict.getOrDefault<double>("writeInterval", 1);
+    if (!(e.interval > 0)
+     || (e.control != Control::runTime && e.interval != std::floor(e.interval)))
+    {
+        dict.fail("writeInterval", e.control == Control::runTime
+                  ? "expected a time > 0 [s]" : "expected a whole number >= 1");
+    }
+    e.multiples = multiplesPassed(std::stod(context.startTime), e.interval);
+    e.object = FunctionObject::New(name, dict, context);
+    reportUnused(dict);
+    entries_.push_back(std::move(e));
+}
+
+bool FunctionObjectList::due(Entry& e, long timeIndex, const TimeInstant& t, bool written) const
+{
+    switch (e.control)
+    {
+        case Control::timeStep:
+            return timeIndex % long(e.interval) == 0;
+        case Control::writeTime:
+            return written && ++e.writes % long(e.interval) == 0;
+        case Control::runTime:
+        {
+            const long k = multiplesPassed(t.value, e.interval);
+            if (k <= e.multiples) return false;
+            e.multiples = k;
+            return true;
+        }
+    }
+    return false;
+}
+
+void FunctionObjectList::execute
+(
+    const ParticleCloud& cloud,
+    long timeIndex,
+    const TimeInstant& t,
+    bool written
+)
+{
+    for (Entry& e : entries_)
+    {
+        if (e.failed || !due(e, timeIndex, t, written)) continue;
+        try
+        {
+            e.object->execute(cloud, t, written);
+        }
+        catch (const Error& err)
+        {
+            e.failed = true;
+            std::cout << "--> function object " << e.object->name() << " failed at time "
+                      << t.name << ": " << err.what() << "\n    switched off; the run goes on\n";
+        }
+    }
+}
+
+void FunctionObjectList::executeAll(const ParticleCloud& cloud, const TimeInstant& t)
+{
+    for (Entry& e : entries_)
+    {
+        e.object->execute(cloud, t, true);
+    }
+}
+
+void FunctionObjectList::end()
+{
+    for (Entry& e : entries_)
+    {
+        if (!e.failed) e.object->end();
+    }
+}
+
+void FunctionObjectList::check() const
+{
+    std::string failures;
+    for (const Entry& e : entries_)
+    {
+        try
+        {
+            e.object->check();
+            std::cout << e.object->name() << ": check passed\n";
+        }
+        catch (const Error& err)
+        {
+            failures += std::string(failures.empty() ? "" : "; ") + err.what();
+        }
+    }
+    if (!failures.empty()) throw Error("-check: " + failures);
+}
+
+} // namespace sph
