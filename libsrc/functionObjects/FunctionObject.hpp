@@ -41,6 +41,8 @@ Usage
 namespace sph
 {
 
+class ParticleAccounting;
+
 class FunctionObject
 {
 public:
@@ -51,6 +53,9 @@ public:
         std::string startTime;              // folder name under postProcessing/<name>/
         std::string cloudName = "particles";
         WriteOptions fieldFormat;           // of fields written into time folders
+        //- The solver's particle ledger during a solve that changes
+        //  particles; null on written times.
+        const ParticleAccounting* ledger = nullptr;
     };
 
     using Selection = RunTimeSelection<FunctionObject, const std::string&, const Dictionary&,

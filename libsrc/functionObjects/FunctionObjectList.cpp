@@ -68,6 +68,7 @@ FunctionObjectList::FunctionObjectList
         }
         if (amend) amend(dict);
         Entry e;
+        e.type = dict.getOrDefault<std::string>("type", name);
         try
         {
             e.object = FunctionObject::New(name, dict, context, name);
@@ -105,8 +106,18 @@ void FunctionObjectList::add
     }
     e.multiples = multiplesPassed(std::stod(context.startTime), e.interval);
     e.object = FunctionObject::New(name, dict, context);
+    e.type = dict.get<std::string>("type");
     reportUnused(dict);
     entries_.push_back(std::move(e));
+}
+
+bool FunctionObjectList::hasType(const std::string& type) const
+{
+    for (const Entry& e : entries_)
+    {
+        if (e.type == type) return true;
+    }
+    return false;
 }
 
 bool FunctionObjectList::due(Entry& e, long timeIndex, const TimeInstant& t, bool written) const

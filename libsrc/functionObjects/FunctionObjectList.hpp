@@ -38,6 +38,13 @@ public:
                        const FunctionObject::Context& context,
                        const std::function<void(Dictionary&)>& amend = nullptr);
 
+    //- One more object: name, its dictionary (with `type`).
+    void add(const std::string& name, const Dictionary& dict,
+             const FunctionObject::Context& context);
+
+    //- Whether an object of this type is in the list.
+    bool hasType(const std::string& type) const;
+
     bool empty() const { return entries_.empty(); }
     std::size_t size() const { return entries_.size(); }
 
@@ -59,6 +66,7 @@ private:
     struct Entry
     {
         std::unique_ptr<FunctionObject> object;
+        std::string type;
         Control control = Control::writeTime;
         double interval = 1;
         long writes = 0;            // written times seen (writeTime)
@@ -68,8 +76,6 @@ private:
 
     std::vector<Entry> entries_;
 
-    void add(const std::string& name, const Dictionary& dict,
-             const FunctionObject::Context& context);
     bool due(Entry& e, long timeIndex, const TimeInstant& t, bool written) const;
 };
 

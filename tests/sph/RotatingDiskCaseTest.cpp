@@ -202,9 +202,10 @@ TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWritten
 {
     // controlDict's functions run on the particles in memory: at the
     // written times they see what postProcess reads back (binary, 17
-    // digits), so the film's tables agree to the last digit; timeStep and
-    // runTime controls pick their steps; an object that fails mid-run is
-    // switched off and the run goes on with its rows so far kept.
+    // digits), so the film's and the ledger's tables agree to the last
+    // digit; timeStep and runTime controls pick their steps; an object
+    // that fails mid-run is switched off and the run goes on with its
+    // rows so far kept.
     ASSERT_TRUE(fs::exists(sphFoam)) << "build sphFoam first: " << sphFoam;
     test::TemporaryDirectory tmp("rotatingDiskFunctions");
     const fs::path dir = tmp.path()/"case";
@@ -227,7 +228,14 @@ TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWritten
     test::writeText(dir/"system"/"filmProfileDict",
                     "radialRange (0.031 0.035); binWidth 1; heightRange (0 0.004);");
     ASSERT_EQ(test::runApplication("postProcess", dir, "-func filmProfile -func ligamentCount"
-                                   " -noZero"), 0) << test::readText(dir/"log.postProcess");
+                                   " -func particleAccounting -noZero"), 0)
+        << test::readText(dir/"log.postProcess");
+    // sphFoam's own ledger table, and the one rebuilt from the folders' ledgers.
+    const auto ledger = readTable(dir/"postProcessing"/"particleAccounting"/"0"
+                                  /"particleAccounting.dat");
+    ASSERT_EQ(ledger.size(), 4u);
+    EXPECT_EQ(readTable(dir/"postProcessing"/"particleAccounting"/"0.0005"
+                        /"particleAccounting.dat"), ledger);
     for (const char* t : {"0.0005", "0.001", "0.0015", "0.002"})
     {
         const std::string table = test::readText(dir/"postProcessing"/"film"/t/"filmProfile.dat");

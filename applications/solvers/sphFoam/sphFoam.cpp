@@ -200,9 +200,15 @@ void run(sph::Application& app)
     sph::reportUnused(g);
 
     const sph::FunctionObject::Context context{caseDir, runTime.startTimeName(), cloud.name(),
-                                               runTime.writeOptions()};
+                                               runTime.writeOptions(),
+                                               ledger ? &*ledger : nullptr};
     sph::FunctionObjectList functions(sph::Dictionary::fromFile(caseDir/"system"/"controlDict"),
                                       context);
+    if (ledger && !functions.hasType("particleAccounting"))
+    {
+        functions.add("particleAccounting",
+                      sph::Dictionary::fromString("type particleAccounting;", "sphFoam"), context);
+    }
 
     std::cout << "\nStarting time loop\n\n" << std::flush;
     sph::ProgressMeter progress(runTime.value(), runTime.endTime(), runTime.timeIndex());
@@ -256,7 +262,6 @@ void run(sph::Application& app)
             ++nWrites;
             if (ledger)
             {
-                ledger->writeRow(runTime.value(), cloud);
                 std::cout << ledger->line(cloud) << std::flush;
             }
         }

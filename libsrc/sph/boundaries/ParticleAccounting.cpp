@@ -4,6 +4,7 @@
 #include "core/error/error.hpp"
 #include "core/io/FieldIO.hpp"
 
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <vector>
@@ -13,20 +14,6 @@ namespace fs = std::filesystem;
 namespace sph
 {
 
-namespace
-{
-
-const std::vector<std::string> columns
-{
-    "Time", "created", "removed", "present", "fluid", "solid", "inflow", "imbalance",
-    "massPresent", "massCreated", "massRemoved", "creationRate"
-};
-
-constexpr int width = 16;
-
-} // namespace
-
-
 ParticleAccounting::ParticleAccounting
 (
     const fs::path& caseDir,
@@ -35,46 +22,49 @@ ParticleAccounting::ParticleAccounting
     scalar mass
 )
 :
-    file_(caseDir/"postProcessing"/"particleAccounting"/startTime/"particleAccounting.dat"),
     mass_(mass),
     initial_(long(cloud.size()))
 {
-    const fs::path state = caseDir/startTime/"uniform"/"particleAccounting";
-    std::error_code ec;
-    if (fs::is_regular_file(state, ec))
-    {
-        const Dictionary dict = Dictionary::fromFile(state);
-        initial_ = dict.get<long>("initial");
-        created_ = dict.get<long>("created");
-        removed_ = dict.get<long>("removed");
-        t0_ = dict.get<double>("startTime");
-        if (imbalance(cloud) != 0)
-        {
-            dict.fail("initial", "the ledger does not match the " + std::to_string(cloud.size())
-                               + " particles of the folder it was written with");
-        }
-    }
-    else
+    if (!readState(caseDir/startTime, cloud))
     {
         std::istringstream is(startTime);
         is >> t0_;
     }
+    // The solver's mass, not the one written: a changed set-up changes it.
+    mass_ = mass;
+}
 
-    fs::create_directories(file_.parent_path(), ec);
-    os_.open(file_, std::ios::trunc);
-    if (!os_)
+
+ParticleAccounting ParticleAccounting::read(const fs::path& timeDir, const ParticleCloud& cloud)
+{
+    ParticleAccounting ledger;
+    if (!ledger.readState(timeDir, cloud))
     {
-        throw Error("cannot write " + file_.string());
+        throw Error("no particle ledger " + (timeDir/"uniform"/"particleAccounting").string()
+                    + " (sphFoam writes it with every time folder of a case with inflow or"
+                      " sinks)");
     }
-    os_ << "# Particle accounting: initial + created - removed - present = imbalance (0)\n"
-        << "# initial " << initial_ << " particles at time " << t0_ << ", mass per particle "
-        << std::setprecision(10) << mass_ << " kg\n"
-        << '#';
-    for (std::size_t c = 0; c < columns.size(); ++c)
+    return ledger;
+}
+
+
+bool ParticleAccounting::readState(const fs::path& timeDir, const ParticleCloud& cloud)
+{
+    const fs::path state = timeDir/"uniform"/"particleAccounting";
+    std::error_code ec;
+    if (!fs::is_regular_file(state, ec)) return false;
+    const Dictionary dict = Dictionary::fromFile(state);
+    initial_ = dict.get<long>("initial");
+    created_ = dict.get<long>("created");
+    removed_ = dict.get<long>("removed");
+    t0_ = dict.get<double>("startTime");
+    mass_ = dict.getOrDefault<double>("mass", 0);
+    if (imbalance(cloud) != 0)
     {
-        os_ << std::setw(c == 0 ? width - 1 : width) << columns[c];
+        dict.fail("initial", "the ledger does not match the " + std::to_string(cloud.size())
+                           + " particles of the folder it was written with");
     }
-    os_ << '\n' << std::flush;
+    return true;
 }
 
 
@@ -90,35 +80,12 @@ void ParticleAccounting::writeState(const fs::path& timeDir, const std::string& 
        << "startTime       " << std::setprecision(17) << t0_ << ";\n"
        << "initial         " << initial_ << ";\n"
        << "created         " << created_ << ";\n"
-       << "removed         " << removed_ << ";\n";
+       << "removed         " << removed_ << ";\n"
+       << "mass            " << mass_ << ";           // [kg] per particle\n";
     os.close();
     if (!os)
     {
         throw Error("cannot write '" + file.string() + "'");
-    }
-}
-
-
-void ParticleAccounting::writeRow(scalar t, const ParticleCloud& cloud)
-{
-    const scalar elapsed = t - t0_;
-    const std::vector<double> values
-    {
-        t, double(created_), double(removed_), double(cloud.size()),
-        double(cloud.count(ParticleKind::fluid)), double(cloud.count(ParticleKind::solid)),
-        double(cloud.count(ParticleKind::inflow)), double(imbalance(cloud)),
-        mass_*double(cloud.size()), mass_*double(created_), mass_*double(removed_),
-        elapsed > 0 ? double(created_)/elapsed : 0.0
-    };
-    os_ << std::setprecision(8);
-    for (const double v : values)
-    {
-        os_ << std::setw(width) << v;
-    }
-    os_ << '\n' << std::flush;
-    if (!os_)
-    {
-        throw Error("cannot write " + file_.string());
     }
 }
 

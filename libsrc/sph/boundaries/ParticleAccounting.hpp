@@ -14,13 +14,10 @@ Description
     and read back from the start folder on a restart. A start folder
     without it (the set-up time) starts the ledger with initial = present.
 
-    The table postProcessing/particleAccounting/<startTime>/
-    particleAccounting.dat gets a row at every write time (written and
-    flushed at once, so it can be watched while the run goes on):
-        Time  created  removed  present  fluid  solid  inflow  imbalance
-        massPresent  massCreated  massRemoved  creationRate
-    creationRate is created per second since the start of the case (the
-    inflow's Q/l0^3 once the run is long against the ring period).
+    The table of the ledger at chosen times is the particleAccounting
+    function object's (libsrc/functionObjects/ParticleAccounting.cpp),
+    which sphFoam runs at every write time of a case that changes
+    particles.
 
     See docs/method.md, "13. Inflow and sinks".
 
@@ -30,10 +27,11 @@ Usage
     ledger.add(solver.changeParticles(runTime.value()));
     if (runTime.writeTime())
     {
-        ledger.writeState(timeFolder);          // next to uniform/time
-        ledger.writeRow(runTime.value(), cloud);
+        ledger.writeState(timeFolder, timeName);    // next to uniform/time
         std::cout << ledger.line(cloud);
     }
+    // a written time's ledger, for post-processing:
+    const auto written = sph::ParticleAccounting::read(timeFolder, cloud);
     \endverbatim
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -42,7 +40,6 @@ Usage
 
 #include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace sph
@@ -52,9 +49,14 @@ class ParticleAccounting
 {
 public:
     //- startTime: the folder the run starts from (its uniform/particleAccounting
-    //  is read if present; the table goes to postProcessing/.../<startTime>/).
+    //  is read if present, else the ledger starts there with initial = present).
     ParticleAccounting(const std::filesystem::path& caseDir, const std::string& startTime,
                        const ParticleCloud& cloud, scalar mass);
+
+    //- The ledger written with timeDir (of cloud); throws sph::Error if the
+    //  folder has none.
+    static ParticleAccounting read(const std::filesystem::path& timeDir,
+                                   const ParticleCloud& cloud);
 
     void add(std::size_t created, std::size_t removed)
     {
@@ -71,19 +73,23 @@ public:
         return initial_ + created_ - removed_ - long(cloud.size());
     }
 
+    scalar mass() const { return mass_; }
+    //- The time the ledger counts from (the case's start).
+    scalar startTime() const { return t0_; }
+
     //- Write <timeDir>/uniform/particleAccounting.
     void writeState(const std::filesystem::path& timeDir, const std::string& timeName) const;
-
-    //- One row of the table at time t.
-    void writeRow(scalar t, const ParticleCloud& cloud);
 
     //- The log line.
     std::string line(const ParticleCloud& cloud) const;
 
 private:
-    std::filesystem::path file_;
-    std::ofstream os_;
-    scalar mass_;
+    ParticleAccounting() = default;
+
+    //- Read <timeDir>/uniform/particleAccounting into this ledger, if there.
+    bool readState(const std::filesystem::path& timeDir, const ParticleCloud& cloud);
+
+    scalar mass_ = 0;
     scalar t0_ = 0;         // time of the case's start (the ledger's origin)
     long initial_ = 0;
     long created_ = 0;
