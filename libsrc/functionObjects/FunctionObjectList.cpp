@@ -154,7 +154,7 @@ void FunctionObjectList::execute
         {
             e.object->execute(cloud, t, written);
         }
-        catch (const Error& err)
+        catch (const std::exception& err)
         {
             e.failed = true;
             std::cout << "--> function object " << e.object->name() << " failed at time "
