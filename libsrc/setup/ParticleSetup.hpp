@@ -1,36 +1,15 @@
 /*---------------------------------------------------------------------------*\
 Description
     Fills the regions of system/particleSetupDict with particles: reads the
-    particle spacing l0 (constant/sphProperties) and the reference density
-    rho0 (constant/transportProperties), builds the regions in file order,
-    generates their lattice points, resolves overlaps and returns the cloud
-    with a report per region and per kind.
+    particle spacing l0 (constant/sphProperties) and the rest density rho0
+    (constant/transportProperties), builds the regions in file order, fills
+    each with its lattice, resolves the overlaps (no two particles closer
+    than 0.5 l0), perturbs and packs the regions that ask for it, and
+    returns the cloud with a report per region and per kind.
 
-    Overlaps, with `overlap laterWins` (earlierWins is the mirror image):
-      - particles of a region that lie inside the shape of a later region
-        are removed;
-      - then regions are taken from the last to the first and a particle is
-        kept only if no particle of another region kept so far lies closer
-        than 0.5 l0, so of such a pair the earlier region's one goes.
-    Within one region the lattices keep particles at least about 0.68 l0
-    apart (cubic l0, hcp 1.12 l0, polar: rings and layers l0, on a ring an
-    arc of r dTheta/n >= 0.75 l0), so afterwards no two particles are
-    closer than 0.5 l0. The check hashes only the particles within 0.5 l0
-    of another region's bounding box, in cells 0.5 l0 wide: linear in the
-    number of particles, and free for regions that touch nothing.
-
-    Every particle gets rho = rho0, its region's kind and initial velocity,
-    and origId 0..N-1 in region order. Every lattice holds one particle
-    per l0^3, so the mass per particle is rho0 l0^3.
-
-    Packing (optional, per box region: its `packing` sub-dictionary, see
-    setup/packing/ParticlePacking.hpp). After the overlaps and the
-    perturbations, the particles of each region with `packing` are relaxed
-    in file order towards a minimum of the kernel energy, inside the
-    region's box, with every other particle fixed; the kernel is that of
-    system/sphSchemes and the periodic sides those of
-    constant/sphProperties. The report logs the residuals and the state
-    reached (summation density, nearest-neighbour distances).
+    See docs/method.md, "18. Setting up the particles" (the lattices and
+    the overlap rules) and "19. Packing and settling", and
+    docs/userGuide.md, "particleSetup", for the entries.
 
 Usage
     system/particleSetupDict:

@@ -1,37 +1,16 @@
 /*---------------------------------------------------------------------------*\
 Description
-    The candidate points a region is filled with. Every lattice has one
-    particle per volume l0^3, so the mass per particle is rho0 l0^3 whatever
-    the lattice.
+    The candidate points a region is filled with, one particle per volume
+    l0^3 whatever the lattice:
 
-    cubic   points origin + (i+0.5, j+0.5, k+0.5) l0. One global lattice for
-            all regions, so regions that touch line up (the film's layers sit
-            exactly on the disk's).
+        cubic   origin + (i+0.5, j+0.5, k+0.5) l0, one lattice for all regions
+        hcp     hexagonal close packing, nearest distance 2^(1/6) l0
+        polar   rings about an axis, for bodies of revolution: seamless
+                under rotation by the sector's angle span
 
-    hcp     hexagonal close packing (ABAB stacking of triangular layers along
-            z) with nearest distance d = 2^(1/6) l0. The volume per particle
-            of hcp is d^3/sqrt(2) = l0^3, the same as cubic. Relative to the
-            origin, layers sit at (k + 1/2) h, h = sqrt(2/3) d; in A layers
-            rows at (j + 1/3) b, b = sqrt(3)/2 d, and points at (i + 1/4) d
-            along x, odd rows shifted by d/2; B layers are A shifted by
-            (d/2, b/3). No point lies on a plane of whole periods (d along x,
-            2b along y, 2h along z), so a box of whole periods holds exactly
-            volume/l0^3 particles.
-
-    polar   for bodies of revolution: rings at radius (i+0.5) l0 about the
-            axis (anchored on the axis, so every polar region on the same
-            axis shares its rings), layers at (k+0.5) l0 along the axis from
-            the centre, and on each ring n = max(1, round(r dTheta/l0))
-            particles at angles start + (j+0.5) dTheta/n, dTheta being the
-            angle span.
-
-            Seamless under rotation by dTheta: a copy rotated by dTheta puts
-            its ring particles at start + dTheta + (j+0.5) dTheta/n, which
-            continues the sector's own sequence, so the union is the
-            uniform sequence start + (j+0.5) dTheta/n for all integers j.
-            Across the seam the spacing is r dTheta/n, the same as inside;
-            with |r dTheta/l0 - n| <= 1/2 it lies within l0 (1 +- 1/(2n)).
-            Neither an overlap nor a gap appears at a periodic side.
+    See docs/method.md, "18. Setting up the particles", "The lattices" (the
+    hcp geometry, the polar rings and why they have no seam at a periodic
+    side).
 
 Usage
     In system/particleSetupDict (global), or inside a region (override):

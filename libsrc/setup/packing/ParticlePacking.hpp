@@ -1,85 +1,18 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Particle packing (relaxation) of a region before the run, in the style
-    of SPHinXsys' particle relaxation (Zhu, Zhang and Adams 2021, J. Comput.
-    Phys. 438): the particles of the region move, every other particle
-    (walls, other regions) stays fixed, towards a minimum of the kernel
-    energy
+    Particle packing (relaxation) of a box region before the run, in the
+    style of SPHinXsys' particle relaxation: the region's particles move,
+    every other particle (walls, other regions) stays fixed, first towards
+    a minimum of the kernel energy E = sum_a sum_b W(r_ab), confined to the
+    box and through the periodic sides (free faces get their missing
+    support as an integral), then towards a uniform summation density with
+    the solver's mass (the corrector's own displacement, positions only).
+    The result reports the residuals and the state reached. The particle
+    count never changes.
 
-        E = sum_a sum_b W(r_ab),
-
-    the energy of a constant background pressure. Each iteration moves
-    particle a by
-
-        dr_a = gamma l0^2 f_a,   f_a = -V (sum_b gradW_ab + surface term),
-
-    V = l0^3, limited to maxStep l0 per iteration, with gamma = relaxation /
-    lambda_max: lambda_max is the largest eigenvalue of V M(k), the
-    dynamical matrix M(k) = sum_b (grad grad W)(x_b) (1 - cos(k . x_b)) of
-    the cubic lattice over its Brillouin zone, so relaxation <= 1 decays
-    every lattice mode of f without overshoot.
-
-    Why this energy. The density corrector acts like a repulsion weighted
-    by the compression (P_a + P_b in eq. 1); for displacements that leave
-    the summation density unchanged to first order (the lattice's zone-edge
-    shear modes) only that weighting's Hessian, the Hessian of E scaled by
-    the pressure, resists. At a minimum of E that Hessian is positive
-    semi-definite, so a column at rest under gravity starts in a stable
-    equilibrium of the corrector; the simple cubic lattice is a saddle of
-    E (tutorials/hydrostatic/README.md), and leaves it under pressure.
-
-    Confinement. After each move a particle is wrapped through the
-    periodic sides of constant/sphProperties and then clamped into the
-    region's box: pushed out of a face, it is projected back onto it.
-    Faces against walls need nothing more: the wall particles are in the
-    sums and hold the fluid off with a full kernel support. A face listed
-    in `freeSurface` has nothing beyond it, so its missing support is added
-    as the integral of the kernel gradient over the empty half-space at the
-    number density 1/l0^3 (the level-set correction of SPHinXsys): at depth
-    d below the face it pushes inwards by
-
-        V n0 2 pi int_d^{2h} s W(s) ds,   n0 V = 1,
-
-    so the particles near the face see a full support and the packing
-    stays uniform up to it (the top layer settles about l0/2 below).
-
-    The residual is the largest displacement of an iteration, in l0; the
-    packing stops when it falls below `tolerance` or after `iterations`.
-    On the hydrostatic column it falls from 0.05 to about 1e-3 within a
-    few hundred iterations and then creeps there (the disordered packing
-    keeps rearranging slowly, all over the block), so `iterations` is what
-    ends it in practice.
-
-    Density iterations. A minimum of E has zero kernel-gradient sums but
-    not a uniform summation density (rms 0.26-0.29 %, extremes -0.9 % and
-    +0.7-0.8 % on the hydrostatic columns), and the corrector turns every
-    density error into a velocity at the first step (0.1 % of error gives
-    about 1 % of sqrt(g H) there). So `densityIterations` follow: the
-    corrector's own displacement, position only,
-
-        dr_a = -relaxation (n0/G) sum_b (e_a + e_b) gradW_ab,
-        e = rho/rho0 - 1 (mass m = rho0/n0, n0 = latticeKernelSum),
-
-    with G = latticeStiffestMode (DensityCorrector.hpp), signed errors for
-    the packed particles (the half-space beyond a free face counted at the
-    density n0: Psi(d) = int_d^{2h} Phi(s) ds, and at e = 0) and the
-    solver's compression-only errors for the fixed ones, until the
-    largest |e| falls below `densityTolerance`.
-    Start from a perturbed lattice (the region's `perturbation` entry,
-    e.g. 0.2): the cubic lattice is a saddle of E, so from exact lattice
-    sites only the boundaries would move at first.
-
-    The result reports the state reached: the summation density of the
-    packed particles whose support is not cut by a free face (walls
-    included), with the solver's mass m = rho0/latticeKernelSum, its mean
-    and largest deviation from rho0; the nearest-neighbour distances; the
-    particles outside the box (0 unless the periodic sides and the box
-    disagree). The particle count never changes.
-
-    The neighbour lists (NeighbourList, skin 0.2 of the support) and the
-    periodic ghosts (PeriodicHalo) are rebuilt only when a particle has
-    moved more than the skin allows; all buffers are members that only
-    grow. The force loop runs OpenMP threads across the packed particles.
+    See docs/method.md, "19. Packing and settling" (the energy and why,
+    the step, the confinement, the density iterations), and
+    docs/userGuide.md, "particleSetup", for the entries.
 
 Usage
     In a box region of system/particleSetupDict (the kernel and hRatio of

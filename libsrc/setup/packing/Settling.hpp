@@ -5,21 +5,11 @@ Description
     run's time step) with the fluid velocities multiplied by `damping`
     after every step, until the largest fluid speed of a step falls below
     tolerance*sqrt(|g| H) (H: the fluid's extent along g plus l0). The
-    velocities are then set to zero.
+    velocities are then set to zero. The run must use the time step given
+    here.
 
-    Why. Under gravity the corrections hold a column up by a compression
-    that grows with depth and with dt^2 (SphSolver.hpp), and the walls
-    press on the fluid's bottom layer with the same compression. A packing
-    at rest density (ParticlePacking) is an equilibrium without load; under
-    the load its wall layers slide into the wall lattice's hollows and the
-    held compression has to build up, both as motion. Settling finds the
-    equilibrium of the solver's step under the load itself, so a run
-    started from it under full gravity (no ramp) starts at rest. The
-    damping acts only here, before the run; the run's physics is
-    unchanged.
-
-    The run must use the time step given here: the held compression
-    depends on it.
+    See docs/method.md, "19. Packing and settling", "Settling" (why, and
+    what it does not achieve), and docs/userGuide.md, "particleSetup".
 
 Usage
     system/particleSetupDict (optional; reads system/sphSchemes,

@@ -4,13 +4,11 @@ Description
     disk, the liquid film on it, the inflow band at the inner radius.
     Points x with, relative to centre, axial coordinate z = (x - c).axis in
     axialRange, distance r from the axis in radialRange and angle about the
-    axis (from referenceDirection, right-handed) in angleRange.
-
-    The polar lattice is the default (see Lattice.hpp): rings and layers
-    are anchored on the axis and at centre, so a disk and the film on it
-    share their rings, and the sector is seamless under rotation by its
-    angle span, as rotational periodicity needs. `lattice cubic;` or
-    `lattice hcp;` use the global Cartesian lattice instead.
+    axis (from referenceDirection, right-handed) in angleRange. The polar
+    lattice is the default (a disk and its film share their rings, and the
+    sector is seamless under rotation by its angle span: docs/method.md,
+    "18. Setting up the particles", "The lattices"); `lattice cubic;` or
+    `lattice hcp;` use the global lattice instead.
 
 Usage
     \verbatim

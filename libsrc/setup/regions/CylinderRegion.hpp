@@ -3,12 +3,9 @@ Description
     A solid circular cylinder from point1 to point2 (a jet, a column).
     Offers the polar lattice (rings about the axis from point1, layers from
     point1 along the axis); the global Cartesian lattice is the default.
-
-    An optional surfacePerturbation makes the radius vary along the axis,
-    r(s) = R0 (1 + sum eps_n cos(2 pi n s/L + phi_n)) at the volume of the
-    unperturbed cylinder (SurfacePerturbation.hpp: one mode or random
-    modes, periodic on the length L); it needs the cubic or hcp lattice,
-    which are filled inside r(s).
+    An optional surfacePerturbation (SurfacePerturbation.hpp) makes the
+    radius vary along the axis, periodic on the length, at the volume of
+    the unperturbed cylinder; it needs the cubic or hcp lattice.
 
 Usage
     \verbatim

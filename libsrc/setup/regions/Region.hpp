@@ -2,19 +2,12 @@
 Description
     A named region of space filled with particles of one kind: the base of
     the region types (box, cylinder, annularSector, sphere, ellipsoid, ...),
-    chosen by the `type` word through RunTimeSelection: each type
-    registers itself in its own .cpp, so adding a type touches no existing
-    file; on an unknown word the error lists every valid type.
+    chosen by the `type` word through RunTimeSelection, each type in its
+    own .cpp. It reads the entries common to all types: kind, velocity
+    (InitialVelocity.hpp), lattice and the random perturbation.
 
-    Entries common to all types: kind (required), velocity (optional,
-    default zero, see InitialVelocity), lattice (optional override of the
-    global lattice; `polar` only for bodies of revolution, the default of
-    those types that say so) and perturbation (optional, default 0: each
-    particle displaced by a random amount, uniform in [-p, p] l0 per
-    coordinate, after the overlaps are resolved; for tests of how a solver
-    copes with an irregular start). The random sequence is seeded by
-    perturbationSeed (default 1) and the region's position in the file, so
-    a setup is reproducible.
+    See docs/userGuide.md, "particleSetup" (the entries), and
+    docs/method.md, "18. Setting up the particles".
 
 Usage
     A region is a sub-dictionary of `regions` in system/particleSetupDict;
@@ -26,6 +19,7 @@ Usage
         kind        fluid;               // fluid | solid | inflow
         lattice     hcp;                 // optional: cubic | hcp | polar
         perturbation 0.2;                // optional: random offsets up to 0.2 l0
+        perturbationSeed 1;              // optional (default 1)
         velocity    { type uniform; value (0 0 0); }   // optional
         min         (0 0 0);             // ... entries of the type
         max         (0.1 0.01 0.2);

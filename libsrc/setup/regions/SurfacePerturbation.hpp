@@ -5,26 +5,12 @@ Description
 
         r(s) = R0 (1 + sum_n eps_n cos(2 pi n s/L + phi_n)),
 
-    s being the distance along the axis from point1 and L the cylinder's
-    length, so that every term is periodic on L (a jet periodic along its
-    axis over the cylinder's length has no seam). R0 keeps the volume of
-    the unperturbed cylinder exactly: the mean of r^2 over whole periods is
-    R0^2 (1 + sum eps_n^2/2), so R0 = R/sqrt(1 + sum eps_n^2/2).
+    periodic on the cylinder's length L, at the volume of the unperturbed
+    cylinder: one mode (`mode`) or every mode up to `modes` with random,
+    reproducible phases (`random`).
 
-    type mode: one term, n = `waves` (whole wavelengths along L,
-        wavelength L/n, wave number k = 2 pi n/L), eps = `amplitude`, phase
-        `phase` [deg] (default 0: a bulge at point1).
-    type random: every n = 1..`modes`, each with the same eps =
-        amplitude sqrt(2/modes), so that the root mean square of r/R0 - 1
-        is `amplitude`, and a random phase in [0, 2 pi). The phases come
-        from a Mersenne twister (std::mt19937, whose sequence the standard
-        fixes) seeded by `seed`, so a setup is reproducible on every
-        platform. A white spectrum: the instability picks its wavelength.
-
-    The radius must stay positive: sum_n |eps_n| < 1 (checked). The
-    lattice resolves the shape by filling the points inside r(s), so
-    amplitudes below about l0/R show only statistically in the particle
-    count of each layer.
+    See docs/method.md, "18. Setting up the particles", "A perturbed
+    cylinder" (R0, the amplitudes of `random`, the seed).
 
 Usage
     In a cylinder region of system/particleSetupDict:

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Description
-    The initial velocity of a region's particles.
+    The initial velocity of a region's particles, chosen by its `type`:
 
         uniform         u = value
         rigidRotation   u = omega x (x - centre)
@@ -10,18 +10,10 @@ Description
                         u = (strainRate/2) (3 (d . axis) axis - d),  d = x - centre
 
     omega = (2 pi rpm/60) axis, or omega [rad/s] given directly: exactly one
-    of rpm and omega. radialVelocity and axialVelocity default to 0 (a
-    film fed at the inner radius moves outwards at radialVelocity). On the
-    axis itself the radial direction is undefined and contributes nothing.
-
-    axisymmetricStrain is the potential flow of the l = 2 mode of a drop
-    about the axis, phi = (strainRate/4)(3 (d . axis)^2 - |d|^2): divergence
-    free, stretching along the axis at strainRate and contracting across it
-    at half that rate. A ball given it starts the l = 2 oscillation from
-    its rest shape, r = R (1 + eps(t) P2(cos theta)) with d eps/dt =
-    strainRate at t = 0, so eps(t) = (strainRate/omega) sin(omega t) in
-    the linear regime; unlike a stretched start, the particle arrangement
-    begins stress-free in the drop's equilibrium shape.
+    of rpm and omega. On the axis the radial direction is undefined and
+    contributes nothing. axisymmetricStrain is the potential flow of the
+    l = 2 mode of a drop: see docs/method.md, "18. Setting up the
+    particles", "Initial velocities".
 
 Usage
     \verbatim
