@@ -1,57 +1,17 @@
 /*---------------------------------------------------------------------------*\
 Description
     The l = 2 oscillation of a free droplet in zero gravity, run with the
-    solver library, measured and compared with theory; and the secant
-    search for the surface-tension coefficient c (SurfaceTension_Kanaya)
-    that makes the period Rayleigh's.
+    solver library from particleSetup's ellipsoid region, measured
+    (DropletShape.hpp) and compared with Rayleigh's period and Lamb's
+    decay rate; and the secant search for the surface-tension coefficient
+    c (SurfaceTension_Kanaya.hpp) that makes the period Rayleigh's. A try
+    is one run, or with realisations > 1 the mean of runs from randomly
+    displaced set-ups.
 
-    The droplet: the fluid particles of particleSetup's `ellipsoid` region
-    on the cubic lattice, centred on a lattice corner, radii
-    (R (1 + eps), R/sqrt(1 + eps), R/sqrt(1 + eps)), the volume of the ball
-    of radius R, at rest: an axisymmetric l = 2 deformation of relative
-    amplitude eps (to first order the ellipsoid is r = R (1 + eps
-    P2(cos theta)); D = I_xx - (I_yy + I_zz)/2 = (3/5) R^2 eps, see
-    DropletShape.hpp). R is the radius of the
-    ball of the same volume as the particles, (3 N l0^3/(4 pi))^(1/3),
-    not the nominal radius: the lattice clips the ball.
-
-    Start (DropletSettings::start). `shape`: the stretched ellipsoid at
-    rest, as above. `velocity`, the default: the ball (radius R0) at rest
-    shape with the l = 2 potential flow of particleSetup's
-    axisymmetricStrain velocity about x (InitialVelocity.hpp), strain rate
-    eps omega_Rayleigh, so that the linear oscillation reaches the same
-    amplitude eps; the particle arrangement then starts unstrained in the
-    equilibrium shape, so that D swings about the ball's own D rather than
-    about a set-up shape that the particle lattice remembers (stretched,
-    the lattice's stair-step surface first relaxes and damps the first
-    swing to a quarter, and the period scatters more).
-    The minimum swing for an extremum is a tenth of the reference
-    amplitude (3/5) R^2 eps in both cases.
-
-    The run lasts `periods` Rayleigh periods; D is sampled
-    samplesPerPeriod times per period, and analyseOscillation gives the
-    period and the amplitude decay rate (the damped cosine fitted from the
-    first extremum on, DropletShape.hpp), compared with
-    Rayleigh's 2 pi/omega, omega^2 = 8 gamma/(rho0 R^3), and Lamb's
-    5 nu/R^2.
-
-    Realisations. A single run's period carries the particles' chaotic
-    motion: runs that differ only in round-off scatter by about 5 %
-    (docs/surfaceTension.md). With realisations N > 1 every try is N runs
-    whose set-up particles are displaced at random by up to jitter l0 per
-    coordinate (particleSetup's region perturbation, seeds 1..N, before
-    the solver's initial corrections), and the try's period is their mean,
-    given with its standard error; the scatter then shrinks like
-    1/sqrt(N). N = 1 runs the exact lattice, or with `displaced` the
-    set-up of seed 1. At 10 l0 displaced starts agree to about 0.5 %
-    between seeds and to 2 % between two roundings of the pair force,
-    where the exact lattice lost its period altogether.
-
-    Calibration: the period error e(c) = T(c)/T_Rayleigh - 1 is driven to
-    zero by the secant method on log(1 + e) against log c. T ~ c^(-1/2)
-    when surface tension is the only restoring force, so the second try is
-    c0 (1 + e0)^2 (exact if that held), then secant steps, until
-    |e| <= tolerance or maxIterations tries.
+    See docs/method.md, "8. Surface tension: the pairwise attraction",
+    "The calibration droplet" (the start, the measurement, the
+    realisations and the search), and docs/surfaceTension.md for what it
+    measures.
 
 Usage
     \verbatim
