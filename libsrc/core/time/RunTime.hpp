@@ -1,51 +1,16 @@
 /*---------------------------------------------------------------------------*\
 Description
     The solver's clock, as OpenFOAM's Time: reads system/controlDict, picks
-    the time folder to start from, steps the time, says when to write, hits
-    write times and the end time exactly, re-reads controlDict while the
-    run goes on, and saves and restores what a restart needs.
+    the time folder to start from, steps the time, says when to write, lands
+    on the write times and the end time exactly (never with a step shorter
+    than half the wanted one), re-reads controlDict while the run goes on
+    (runTimeModifiable), removes old time folders (purgeWrite), and writes
+    and restores <time>/uniform/time, what a restart needs to take the
+    uninterrupted run's steps.
 
-    Time values and names
-        Write times on adjustableRunTime are origin + k*writeInterval with
-        the origin the controlDict's startTime (kept on restarts, so a
-        restarted run writes on the same grid). The step that reaches a
-        write time, or the end time, is shortened so that it lands there
-        and the time is then set to that value exactly: folder names are
-        k*writeInterval exactly as a name (0.003, never 0.0029999999).
-        Between adjustments, a constant step is counted, not summed:
-        value = anchor + n*deltaT, so fixed steps do not drift.
-
-    No tiny steps
-        A step that would leave less than its own length to the next target
-        (write time or end time) is either stretched by at most 5 % to land
-        on it, or the remaining interval is split into two equal steps.
-        The shortest step is therefore half the wanted one.
-
-    End of the run
-        The last step ends exactly on endTime, and that time is always a
-        write time, so every run can be continued with startFrom latestTime.
-
-    Restart
-        writeState() puts <time>/uniform/time next to the fields (value,
-        name, index, deltaT, deltaT0, all doubles with 17 significant
-        digits, which read back bit for bit). Starting from a folder that
-        has it restores the index, the exact time value and (with
-        adjustTimeStep) the step, so the continued run takes the same steps
-        as the uninterrupted one. Without it the index starts at 0 and the
-        time is the folder's name.
-
-    runTimeModifiable
-        advance() looks at controlDict's modification time once per step
-        (one stat call); when it changed the file is read again and the
-        changes are logged ("endTime: 0.02 -> 0.03"). A file that does not
-        parse or has a bad value gives a warning and the old settings stay:
-        a run must not die because a user saved a half-edited file.
-        startFrom and startTime only act at the start; edits are ignored.
-
-    purgeWrite
-        As OpenFOAM: the time folders this run wrote are queued; after a
-        write, the oldest beyond N are removed. Folders the run did not
-        write (the start folder, earlier runs' output) are never removed.
+    See docs/method.md, "15. Time-step limits", "Landing on the write
+    times" (the write grid, exact time names, no tiny steps, the restart
+    state), and docs/userGuide.md, "sphFoam" and "The solver's entries".
 
 Usage
     In system/controlDict:
@@ -75,20 +40,15 @@ Usage
     In the solver:
     \verbatim
     sph::RunTime runTime(casePath);
-    ParticleCloud cloud = readCloudFields(cloudPath(casePath, runTime.startTimeName()));
     while (runTime.run())
     {
-        if (runTime.adjustTimeStep())
-        {
-            runTime.setDeltaT(runTime.maxCo()*l0/maxFluidSpeed);
-        }
+        if (runTime.adjustTimeStep()) runTime.setDeltaT(wantedStep);
         step(cloud, runTime.deltaT());
         runTime.advance();
         if (runTime.writeTime())
         {
             sph::TimeFolderWriter w(casePath, runTime.timeName());
-            writeCloudFields(cloud, w.path()/"lagrangian"/cloud.name(), ...,
-                             runTime.writeOptions());
+            // ... the fields into w.path(), with runTime.writeOptions()
             runTime.writeState(w.path());
             w.commit();
             runTime.purge();
