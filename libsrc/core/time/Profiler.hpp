@@ -1,30 +1,23 @@
 /*---------------------------------------------------------------------------*\
 Description
-    Where the wall time of a run goes, and the progress lines of the log.
+    Where the wall time of a run goes (Profiler), and the progress lines of
+    the log (ProgressMeter).
 
-    Profiler
-        Named phases timed by scoped (RAII) timers on std::chrono's
-        steady_clock. Every second since start() is charged to exactly one
-        phase: an open scope owns the time until it closes or a nested scope
-        opens (then the inner phase owns it: times are exclusive), and time
-        outside every scope is "other". So the phases always sum to the
-        elapsed time. A scope costs two clock reads: use a few per step,
-        never per particle. Scopes are opened by the thread that owns the
-        Profiler, outside OpenMP parallel regions (around them).
+    Profiler: named phases timed by scoped (RAII) timers on
+    std::chrono::steady_clock. Times are exclusive: an open scope owns the
+    time until it closes or a nested scope opens, and time outside every
+    scope is "other", so the phases always sum to the elapsed time. A scope
+    costs two clock reads: use a few per step, never per particle, opened
+    by the thread that owns the Profiler, outside OpenMP parallel regions
+    (around them).
 
-        At the end, table() gives phase, seconds, % of total, ms per step.
+    ProgressMeter: the OpenFOAM-like progress lines; the step rate and the
+    remaining wall time come from the last 8 progress intervals, so a run
+    that slows down or speeds up is estimated from now.
 
-    ProgressMeter
-        Formats the progress lines, OpenFOAM-like: "Time = 0.001" and then
-        indented details: deltaT, particle count, max and mean density error,
-        steps per second, elapsed wall time and the estimated remaining
-        (ETA) from the simulated time still to go and the recent rate
-        (simulated time per wall second over the last few progress lines,
-        so a run that slows down or speeds up is estimated from now, not
-        from its start).
+    See docs/userGuide.md, "sphFoam", for the lines and the table.
 
 Usage
-    The log interval is controlDict's `logInterval` (see RunTime).
     \verbatim
     sph::Profiler profiler;                    // starts the clock
     sph::ProgressMeter progress(runTime.value(), runTime.endTime());
@@ -34,10 +27,7 @@ Usage
             auto timer = profiler.scope(sph::Phase::neighbourSearch);
             neighbours.update(cloud);
         }
-        {
-            auto timer = profiler.scope(sph::Phase::density);
-            ...
-        }
+        ...
         runTime.advance();
         profiler.countStep();
         if (runTime.timeIndex() % runTime.logInterval() == 0)
@@ -47,16 +37,7 @@ Usage
                 runTime.deltaT0(), cloud.size(), maxErr, meanErr);
         }
     }
-    std::cout << profiler.table();
-    \endverbatim
-
-    A progress line:
-    \verbatim
-    Time = 0.001
-
-        deltaT = 2e-06, particles = 12345
-        density error: max = 0.00123, mean = 0.000312
-        steps/s = 151.2, elapsed = 0:00:03, ETA = 0:01:10
+    std::cout << profiler.table();     // phase, seconds, % of total, ms per step
     \endverbatim
 \*---------------------------------------------------------------------------*/
 #pragma once
