@@ -1,18 +1,12 @@
 /*---------------------------------------------------------------------------*\
 Description
-    An OpenFOAM-syntax dictionary: the FoamFile header, `keyword value;`
-    entries, nested sub-dictionaries in braces, lists `( ... )` and
-    `N( ... )`, vectors `(x y z)`, words and "quoted strings", `//` line and
-    block comments, `#include "file"` (relative to the including file),
-    `#includeIfPresent`, `$var`, `$sub.var` and `$:top.sub.var`
-    substitution (also `${...}`; a lone `$sub;` entry merges that
-    sub-dictionary), and the dimensioned form `nu [0 2 -1 0 0 0 0] 1e-6;`
-    (also `nu nu [...] 1e-6;` and `[m^2/s]`), whose dimensions are skipped.
-
-    Entries keep their order and their source location. Every look-up is
-    remembered, so after an application has read what it needs,
-    unusedEntries() lists the keywords nothing asked for, with the closest
-    keyword that was asked for (users mistype: `endtime` for `endTime`).
+    An OpenFOAM-syntax dictionary (the FoamFile header, entries, nested
+    sub-dictionaries, lists, #include, $ substitution, dimensioned values:
+    docs/userGuide.md, "4. Dictionaries"). Entries keep their order and
+    their source location. Every look-up is remembered, so after an
+    application has read what it needs, unusedEntries() lists the keywords
+    nothing asked for, with the closest keyword that was asked for (users
+    mistype: `endtime` for `endTime`).
 
 Usage
     \verbatim

@@ -2,32 +2,14 @@
 Description
     Reading and writing particle clouds where OpenFOAM keeps them:
     <case>/<time>/lagrangian/<cloud>/<field>, one file per field with a
-    FoamFile header, ascii or binary.
+    FoamFile header, ascii or binary, in the layout of OpenFOAM's
+    lagrangian fields; `positions` is the Cloud<passiveParticle> form
+    `(x y z) celli` with celli 0 (the one-cell mesh of BoxMesh.hpp), which
+    ParaView's OpenFOAM reader reads. Reading checks counts, brackets and
+    sizes, and reports a truncated or corrupt file as an IOError naming
+    the file (and the line in ascii).
 
-    Layout of a field file (as OpenFOAM writes lagrangian fields):
-    \verbatim
-    FoamFile { version 2.0; format ascii; arch "LSB;label=32;scalar=64";
-               class scalarField; location "0.001/lagrangian/particles";
-               object rho; }
-    3
-    (
-    998.2
-    998.2
-    998.2
-    )
-    \endverbatim
-    class is scalarField, vectorField or labelField. Binary files carry the
-    count, '(' , the raw little-endian values, ')' (OpenFOAM's binary list
-    layout). The compact uniform form `N{value}` is read as well.
-
-    `positions` has class Cloud<passiveParticle> and one record per
-    particle, `(x y z) celli` in ascii; the layout in binary is three
-    doubles and one label per particle. celli is always 0: the case's
-    constant/polyMesh is a single cell around the domain (see BoxMesh).
-    That is the form ParaView's OpenFOAM reader reads.
-
-    Reading checks counts, brackets and sizes, and reports a truncated or
-    corrupt file as an IOError naming the file (and line in ascii).
+    See docs/userGuide.md, "3. A case", for the file layout.
 \*---------------------------------------------------------------------------*/
 #pragma once
 

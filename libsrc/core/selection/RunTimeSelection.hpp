@@ -1,16 +1,15 @@
 /*---------------------------------------------------------------------------*\
 Description
     Run-time selection of models by a type word, as OpenFOAM's
-    addToRunTimeSelectionTable: every family of models (regions, solid
-    motions, sinks, ...) has one table of constructors keyed by the word
-    that names the model in a dictionary. A model registers itself in its
-    own .cpp with a static `Add` object, so a new model is one new file and
-    touches nothing else; `New` reads the word and, on an unknown one,
-    fails at the keyword's file and line with the list of valid words.
+    addToRunTimeSelectionTable: one table of constructors per family of
+    models, keyed by the word that names the model in a dictionary. A
+    model registers itself in its own .cpp with a static `Add` object;
+    `New` fails at the keyword's file and line with the list of valid
+    words (docs/userGuide.md, "7. Layout of the source", "Models").
 
-    The constructors take the arguments Args... of the family (usually the
-    model's dictionary first), which they must not keep: a default model may
-    be built from a temporary empty dictionary. A library whose models
+    The constructors take the family's arguments Args... (usually the
+    model's dictionary first), which they must not keep: a default model
+    may be built from a temporary empty dictionary. A library whose models
     register themselves this way is linked as an OBJECT library or whole
     (libsrc/sph/CMakeLists.txt): from a static archive the linker drops
     object files nothing references, and the models with them.
