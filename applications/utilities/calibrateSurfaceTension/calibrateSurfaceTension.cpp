@@ -30,7 +30,8 @@ Description
     The droplet starts as a ball with the l = 2 potential flow (strain
     rate eps omega_Rayleigh); -start shape starts it as the stretched
     ellipsoid at rest instead, whose stair-step surface first relaxes and
-    damps the first swing (DropletOscillation.hpp).
+    damps the first swing (docs/method.md, "8. Surface tension: the
+    pairwise attraction", "The calibration droplet").
 
     The droplet is not a case of its own: it is set up in memory (the
     ellipsoid region of particleSetup), so the case's 0/ and time folders
