@@ -99,8 +99,8 @@ void run(sph::Application& app)
         const std::vector<sph::Vector3> points = fluidPositions(cloud);
         if (!jet)
         {
-            const sph::JetBreakupSettings s =
-                sph::JetBreakupSettings::read(dict, sphProperties, points, c.l0);
+            sph::JetBreakupSettings s = sph::JetBreakupSettings::read(dict, sphProperties, c.l0);
+            s.placeSideA(sphProperties, points);
             sph::reportUnused(dict);
             jet = std::make_unique<sph::JetBreakupAnalyser>(s);
         }

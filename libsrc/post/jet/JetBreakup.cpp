@@ -22,13 +22,13 @@ scalar rayleighGrowthRate(scalar sigma, scalar rho, scalar R, scalar kR)
 
 JetBreakupSettings JetBreakupSettings::read(const Dictionary& dict,
                                             const Dictionary& sphProperties,
-                                            const std::vector<Vector3>& positions,
                                             scalar l0)
 {
     JetBreakupSettings s;
     s.l0 = l0;
 
-    const std::vector<PeriodicPair> pairs = readPeriodicPairs(sphProperties, positions, l0);
+    // Placed anywhere: only the pairs' names and separations are taken here.
+    const std::vector<PeriodicPair> pairs = readPeriodicPairs(sphProperties, {}, l0);
     std::vector<const PeriodicPair*> translational;
     for (const PeriodicPair& p : pairs)
     {
@@ -59,9 +59,9 @@ JetBreakupSettings JetBreakupSettings::read(const Dictionary& dict,
             : "constant/sphProperties has several translational pairs: name the jet's";
         dict.fail("periodicPair", why);
     }
+    s.pair = pair->name;
     s.length = pair->forward.t.norm();
     s.axis = pair->forward.t/s.length;
-    s.sideA = pair->sideA.point;
 
     s.linkingLength = dict.getOrDefault<double>("linkingLength", 1.5);
     if (!(s.linkingLength > 1))
@@ -85,6 +85,18 @@ JetBreakupSettings JetBreakupSettings::read(const Dictionary& dict,
         s.fitHigh = range[1];
     }
     return s;
+}
+
+void JetBreakupSettings::placeSideA
+(
+    const Dictionary& sphProperties,
+    const std::vector<Vector3>& positions
+)
+{
+    for (const PeriodicPair& p : readPeriodicPairs(sphProperties, positions, l0))
+    {
+        if (p.name == pair) sideA = p.sideA.point;
+    }
 }
 
 std::vector<scalar> sliceCentres(scalar length, std::size_t slices)

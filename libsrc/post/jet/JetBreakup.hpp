@@ -63,7 +63,8 @@ Usage
     \endverbatim
     In code:
     \verbatim
-    sph::JetBreakupSettings s = sph::JetBreakupSettings::read(dict, sphProperties, positions, l0);
+    sph::JetBreakupSettings s = sph::JetBreakupSettings::read(dict, sphProperties, l0);
+    s.placeSideA(sphProperties, fluidPositions);   // the first time's
     sph::JetBreakupAnalyser jet(s);
     const sph::JetState& state = jet.analyse(fluidPositions);   // state.drops, state.amplitude
     sph::GrowthFit fit = sph::fitGrowthRate(times, amplitudes, 0.1, 0.4, breakupIndex);
@@ -76,6 +77,7 @@ Usage
 #include "post/clusters/ClusterFinder.hpp"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace sph
@@ -93,8 +95,9 @@ scalar rayleighGrowthRate(scalar sigma, scalar rho, scalar R, scalar kR);
 struct JetBreakupSettings
 {
     scalar l0 = 0;
+    std::string pair;                   // the periodic pair's name
     Vector3 axis = Vector3::UnitX();    // unit
-    Vector3 sideA = Vector3::Zero();    // a point of the pair's side A
+    Vector3 sideA = Vector3::Zero();    // a point of the pair's side A (placeSideA)
     scalar length = 0;                  // L [m]
     scalar linkingLength = 1.5;         // [l0]
     std::size_t minDropParticles = 20;
@@ -103,10 +106,15 @@ struct JetBreakupSettings
     scalar fitHigh = 0.4;
 
     //- From system/jetBreakupDict and constant/sphProperties (the periodic
-    //  pair, its side A placed from `positions` as the solver does).
-    //  Throws IOError on a bad entry or a case without a translational pair.
+    //  pair's axis and length). Throws IOError on a bad entry or a case
+    //  without a translational pair.
     static JetBreakupSettings read(const Dictionary& dict, const Dictionary& sphProperties,
-                                   const std::vector<Vector3>& positions, scalar l0);
+                                   scalar l0);
+
+    //- Side A of the pair placed from `positions` as the solver places it:
+    //  apart from read, since the entries are read before the first
+    //  particles are seen (a function object's).
+    void placeSideA(const Dictionary& sphProperties, const std::vector<Vector3>& positions);
 };
 
 struct JetState
