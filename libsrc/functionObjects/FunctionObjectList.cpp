@@ -136,12 +136,17 @@ void FunctionObjectList::execute
     bool written
 )
 {
+    // At a written time the objects get the time as postProcess reads it
+    // back, the value of the folder's name, as they get the particles as
+    // written: an analysis that the last bit of a time can move (a fit's
+    // grid search) then gives the same during the solve and after it.
+    const TimeInstant at{written ? parseTimeName(t.name).value_or(t.value) : t.value, t.name};
     for (Entry& e : entries_)
     {
         if (e.failed || !due(e, timeIndex, t, written)) continue;
         try
         {
-            e.object->execute(cloud, t, written);
+            e.object->execute(cloud, at, written);
         }
         catch (const Error& err)
         {

@@ -42,7 +42,8 @@ public:
     std::size_t size() const { return entries_.size(); }
 
     //- During a solve, after step timeIndex reached t (written: t's
-    //  folder was just written from these particles).
+    //  folder was just written from these particles; the objects then get
+    //  the time of the folder's name, as postProcess reads it).
     void execute(const ParticleCloud& cloud, long timeIndex, const TimeInstant& t, bool written);
 
     //- On a written time: every object.
