@@ -266,6 +266,11 @@ TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWritten
 
     // A name that is neither an entry nor a type: the types are listed.
     EXPECT_EQ(test::runApplication("postProcess", dir, "-func ligamentCuont"), 1);
-    EXPECT_NE(test::readText(dir/"log.postProcess").find("types: filmProfile ligamentCount"),
-              std::string::npos) << test::readText(dir/"log.postProcess");
+    const std::string error = test::readText(dir/"log.postProcess");
+    const std::size_t types = error.find("types: ");
+    ASSERT_NE(types, std::string::npos) << error;
+    for (const char* type : {"filmProfile", "ligamentCount"})
+    {
+        EXPECT_NE(error.find(type, types), std::string::npos) << error;
+    }
 }
