@@ -32,4 +32,4 @@ add_executable(jetBreakup jetBreakup/jetBreakup.cpp)
 target_link_libraries(jetBreakup PRIVATE sphPost)
 
 add_executable(sessileDrop sessileDrop/sessileDrop.cpp)
-target_link_libraries(sessileDrop PRIVATE sphPost)
+target_link_libraries(sessileDrop PRIVATE sphFunctionObjects)
