@@ -23,7 +23,7 @@ add_executable(calibrateSurfaceTension calibrateSurfaceTension/calibrateSurfaceT
 target_link_libraries(calibrateSurfaceTension PRIVATE sphCalibration sphSetup)
 
 add_executable(dropletOscillation dropletOscillation/dropletOscillation.cpp)
-target_link_libraries(dropletOscillation PRIVATE sphPost)
+target_link_libraries(dropletOscillation PRIVATE sphFunctionObjects)
 
 add_executable(filmProfile filmProfile/filmProfile.cpp)
 target_link_libraries(filmProfile PRIVATE sphFunctionObjects)
