@@ -29,7 +29,7 @@ add_executable(filmProfile filmProfile/filmProfile.cpp)
 target_link_libraries(filmProfile PRIVATE sphFunctionObjects)
 
 add_executable(jetBreakup jetBreakup/jetBreakup.cpp)
-target_link_libraries(jetBreakup PRIVATE sphPost)
+target_link_libraries(jetBreakup PRIVATE sphFunctionObjects)
 
 add_executable(sessileDrop sessileDrop/sessileDrop.cpp)
 target_link_libraries(sessileDrop PRIVATE sphFunctionObjects)
