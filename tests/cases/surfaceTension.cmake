@@ -65,3 +65,15 @@ add_test(NAME Tutorials.sessileDropRunsAndOpensInParaView
         ${CMAKE_CURRENT_BINARY_DIR}/tutorials/sessileDropCase ${sessileDropViewer})
 set_tests_properties(Tutorials.sessileDropRunsAndOpensInParaView PROPERTIES TIMEOUT 300
     ENVIRONMENT "SPH_END_TIME=0.004;${SPH_TEST_ENVIRONMENT}")
+
+# Each utility as a function object during the solve writes the tables it
+# writes from the written times (runFunctionObjectDuringTheSolve: its
+# tutorial for a few written times, about 2 s each).
+foreach(utility dropletOscillation jetBreakup sessileDrop)
+    set(name SurfaceTension.${utility}DuringTheSolveWritesWhatItWritesFromTheWrittenTimes)
+    add_test(NAME ${name}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runFunctionObjectDuringTheSolve
+            ${PROJECT_SOURCE_DIR} $<TARGET_FILE_DIR:particleSetup>
+            ${CMAKE_CURRENT_BINARY_DIR}/functionObjects/${utility} ${utility})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "${SPH_TEST_ENVIRONMENT}")
+endforeach()
