@@ -23,13 +23,13 @@ add_executable(calibrateSurfaceTension calibrateSurfaceTension/calibrateSurfaceT
 target_link_libraries(calibrateSurfaceTension PRIVATE sphCalibration sphSetup)
 
 add_executable(dropletOscillation dropletOscillation/dropletOscillation.cpp)
-target_link_libraries(dropletOscillation PRIVATE sphPost)
+target_link_libraries(dropletOscillation PRIVATE sphFunctionObjects)
 
 add_executable(filmProfile filmProfile/filmProfile.cpp)
 target_link_libraries(filmProfile PRIVATE sphFunctionObjects)
 
 add_executable(jetBreakup jetBreakup/jetBreakup.cpp)
-target_link_libraries(jetBreakup PRIVATE sphPost)
+target_link_libraries(jetBreakup PRIVATE sphFunctionObjects)
 
 add_executable(sessileDrop sessileDrop/sessileDrop.cpp)
-target_link_libraries(sessileDrop PRIVATE sphPost)
+target_link_libraries(sessileDrop PRIVATE sphFunctionObjects)
