@@ -19,12 +19,14 @@ namespace sph
 namespace
 {
 
-// names null: all of controlDict's functions.
+// names null: all of controlDict's functions; check: end with the objects'
+// checks.
 void runOnWrittenTimes
 (
     const Application& app,
     const std::vector<std::string>* names,
-    const std::function<void(Dictionary&)>& amend
+    const std::function<void(Dictionary&)>& amend,
+    bool check
 )
 {
     const fs::path& caseDir = app.casePath();
@@ -59,7 +61,7 @@ void runOnWrittenTimes
         functions.executeAll(cloud, t);
     }
     functions.end();
-    if (app.found("check"))
+    if (check)
     {
         functions.check();
     }
@@ -90,11 +92,11 @@ void postProcess(const Application& app, const std::function<void(Dictionary&)>&
     if (app.found("func"))
     {
         const auto names = app.args()["func"].as<std::vector<std::string>>();
-        runOnWrittenTimes(app, &names, amend);
+        runOnWrittenTimes(app, &names, amend, app.found("check"));
     }
     else
     {
-        runOnWrittenTimes(app, nullptr, amend);
+        runOnWrittenTimes(app, nullptr, amend, app.found("check"));
     }
 }
 
@@ -105,7 +107,8 @@ int runPostProcessUtility
     const std::string& type,
     const std::string& description,
     const std::function<void(Application&)>& options,
-    const std::function<void(const Application&, Dictionary&)>& amend
+    const std::function<void(const Application&, Dictionary&)>& amend,
+    const std::vector<std::string>& checkOptions
 )
 {
     Application app(type, description);
@@ -116,9 +119,11 @@ int runPostProcessUtility
     return app.run(argc, argv, [&](Application& a)
     {
         const std::vector<std::string> names{type};
+        bool check = a.found("check");
+        for (const std::string& option : checkOptions) check = check || a.found(option);
         runOnWrittenTimes(a, &names, amend
             ? std::function<void(Dictionary&)>([&](Dictionary& d) { amend(a, d); })
-            : nullptr);
+            : nullptr, check);
     });
 }
 

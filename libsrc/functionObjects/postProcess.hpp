@@ -36,11 +36,14 @@ void postProcess(const Application& app,
                  const std::function<void(Dictionary&)>& amend = nullptr);
 
 //- main() of a post-processing utility: postProcess -func type, with the
-//  utility's extra options added by `options` and applied by `amend`.
+//  utility's extra options added by `options` and applied by `amend`;
+//  checkOptions are those of them that end with the check as -check does
+//  (amend tells the object what to check).
 int runPostProcessUtility(int argc, char* argv[], const std::string& type,
                           const std::string& description,
                           const std::function<void(Application&)>& options = nullptr,
                           const std::function<void(const Application&, Dictionary&)>& amend
-                              = nullptr);
+                              = nullptr,
+                          const std::vector<std::string>& checkOptions = {});
 
 } // namespace sph
