@@ -8,7 +8,7 @@ add_executable(vtkExport vtkExport/vtkExport.cpp)
 target_link_libraries(vtkExport PRIVATE sphVtkIO)
 
 add_executable(surgeFront surgeFront/surgeFront.cpp)
-target_link_libraries(surgeFront PRIVATE sphPost)
+target_link_libraries(surgeFront PRIVATE sphFunctionObjects)
 
 add_executable(channelProfile channelProfile/channelProfile.cpp)
 target_link_libraries(channelProfile PRIVATE sphPost)
