@@ -264,8 +264,12 @@ TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWritten
     ASSERT_EQ(failing.size(), 1u);
     EXPECT_EQ(failing[0], duringSolve[1]);
 
-    // A name that is neither an entry nor a type: the types are listed.
+    // A name that is neither an entry nor a type: the types are listed
+    // (sorted; more objects come between these two).
     EXPECT_EQ(test::runApplication("postProcess", dir, "-func ligamentCuont"), 1);
-    EXPECT_NE(test::readText(dir/"log.postProcess").find("types: filmProfile ligamentCount"),
-              std::string::npos) << test::readText(dir/"log.postProcess");
+    const std::string postLog = test::readText(dir/"log.postProcess");
+    const std::size_t types = postLog.find("types: ");
+    ASSERT_NE(types, std::string::npos) << postLog;
+    EXPECT_NE(postLog.find("filmProfile", types), std::string::npos) << postLog;
+    EXPECT_NE(postLog.find("ligamentCount", types), std::string::npos) << postLog;
 }
