@@ -11,7 +11,7 @@ add_executable(surgeFront surgeFront/surgeFront.cpp)
 target_link_libraries(surgeFront PRIVATE sphFunctionObjects)
 
 add_executable(channelProfile channelProfile/channelProfile.cpp)
-target_link_libraries(channelProfile PRIVATE sphPost)
+target_link_libraries(channelProfile PRIVATE sphFunctionObjects)
 
 add_executable(hydrostaticCheck hydrostaticCheck/hydrostaticCheck.cpp)
 target_link_libraries(hydrostaticCheck PRIVATE sphPost)

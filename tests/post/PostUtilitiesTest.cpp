@@ -159,7 +159,7 @@ TEST(PostUtilities, channelProfileOfTheSeriesSolutionPassesAndOfAPlugFlowFails)
         sph::test::writeText(tc.path()/"constant"/"transportProperties", transport);
         sph::test::writeText(tc.path()/"constant"/"g", "value (1e-4 0 0);\n");
         sph::test::writeText(tc.path()/"system"/"channelProfileDict",
-                             "type poiseuille;\nwalls (0 0.001);\nnTerms 200;\n");
+                             "flow poiseuille;\nwalls (0 0.001);\nnTerms 200;\n");
         const auto flow = sph::StartupFlow::poiseuille(F, L, nu, 400);
         for (const double t : {0.0, 0.05, 0.5})
         {
