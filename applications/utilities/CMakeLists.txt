@@ -14,7 +14,7 @@ add_executable(channelProfile channelProfile/channelProfile.cpp)
 target_link_libraries(channelProfile PRIVATE sphFunctionObjects)
 
 add_executable(hydrostaticCheck hydrostaticCheck/hydrostaticCheck.cpp)
-target_link_libraries(hydrostaticCheck PRIVATE sphPost)
+target_link_libraries(hydrostaticCheck PRIVATE sphFunctionObjects)
 
 add_executable(ligamentCount ligamentCount/ligamentCount.cpp)
 target_link_libraries(ligamentCount PRIVATE sphFunctionObjects)
