@@ -60,8 +60,16 @@ FunctionObjectList::FunctionObjectList
         }
         const fs::path file = context.caseDir/"system"/(name + "Dict");
         Dictionary dict = fs::exists(file) ? Dictionary::fromFile(file) : Dictionary(name);
-        if (!FunctionObject::Selection::find(dict.getOrDefault<std::string>("type", name)))
+        const std::string type = dict.getOrDefault<std::string>("type", name);
+        if (!FunctionObject::Selection::find(type))
         {
+            // A type entry of the utility's dictionary that is not an
+            // object's, e.g. a keyword the object renamed.
+            if (dict.found("type"))
+            {
+                dict.fail("type", "unknown function object type '" + type + "'; types: "
+                          + FunctionObject::Selection::wordList());
+            }
             throw Error("-func " + name + ": neither an entry of controlDict's functions nor a"
                         " function object type; types: "
                         + FunctionObject::Selection::wordList());
