@@ -8,13 +8,13 @@ add_executable(vtkExport vtkExport/vtkExport.cpp)
 target_link_libraries(vtkExport PRIVATE sphVtkIO)
 
 add_executable(surgeFront surgeFront/surgeFront.cpp)
-target_link_libraries(surgeFront PRIVATE sphPost)
+target_link_libraries(surgeFront PRIVATE sphFunctionObjects)
 
 add_executable(channelProfile channelProfile/channelProfile.cpp)
-target_link_libraries(channelProfile PRIVATE sphPost)
+target_link_libraries(channelProfile PRIVATE sphFunctionObjects)
 
 add_executable(hydrostaticCheck hydrostaticCheck/hydrostaticCheck.cpp)
-target_link_libraries(hydrostaticCheck PRIVATE sphPost)
+target_link_libraries(hydrostaticCheck PRIVATE sphFunctionObjects)
 
 add_executable(ligamentCount ligamentCount/ligamentCount.cpp)
 target_link_libraries(ligamentCount PRIVATE sphFunctionObjects)

@@ -272,7 +272,8 @@ TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWritten
     ASSERT_EQ(failing.size(), 1u);
     EXPECT_EQ(failing[0], duringSolve[1]);
 
-    // A name that is neither an entry nor a type: the types are listed.
+    // A name that is neither an entry nor a type: the types are listed
+    // (sorted; more objects come between these two).
     EXPECT_EQ(test::runApplication("postProcess", dir, "-func ligamentCuont"), 1);
     const std::string error = test::readText(dir/"log.postProcess");
     const std::size_t types = error.find("types: ");
