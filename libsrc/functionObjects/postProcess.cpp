@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -89,15 +90,9 @@ void addPostProcessOptions(Application& app)
 
 void postProcess(const Application& app, const std::function<void(Dictionary&)>& amend)
 {
-    if (app.found("func"))
-    {
-        const auto names = app.args()["func"].as<std::vector<std::string>>();
-        runOnWrittenTimes(app, &names, amend, app.found("check"));
-    }
-    else
-    {
-        runOnWrittenTimes(app, nullptr, amend, app.found("check"));
-    }
+    const auto names = app.found("func")
+        ? std::optional(app.args()["func"].as<std::vector<std::string>>()) : std::nullopt;
+    runOnWrittenTimes(app, names ? &*names : nullptr, amend, app.found("check"));
 }
 
 int runPostProcessUtility
