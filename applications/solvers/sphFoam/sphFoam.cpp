@@ -122,32 +122,15 @@ void printSetup(const sph::SphSolver& solver, const sph::ParticleCloud& cloud)
     }
 }
 
-void run(sph::Application& app)
+//- The start folder's particles, without the fields other applications
+//  wrote there.
+sph::ParticleCloud readStartCloud
+(
+    const fs::path& caseDir,
+    const sph::RunTime& runTime,
+    sph::Profiler& profiler
+)
 {
-    if (app.found("postProcess"))
-    {
-        sph::postProcess(app);
-        return;
-    }
-    for (const char* option : {"func", "check", "time", "latestTime", "noZero"})
-    {
-        if (app.found(option))
-        {
-            throw sph::Error(std::string("-") + option + " is an option of -postProcess");
-        }
-    }
-    const fs::path& caseDir = app.casePath();
-    sph::removeIncompleteTimeFolders(caseDir);
-
-    sph::Profiler profiler;
-    sph::RunTime runTime(caseDir);
-
-    const auto sphSchemes = sph::Dictionary::fromFile(caseDir/"system"/"sphSchemes");
-    const auto sphSolution = sph::Dictionary::fromFile(caseDir/"system"/"sphSolution");
-    const auto transport = sph::Dictionary::fromFile(caseDir/"constant"/"transportProperties");
-    const auto g = sph::Dictionary::fromFile(caseDir/"constant"/"g");
-    const auto sphProperties = sph::Dictionary::fromFile(caseDir/"constant"/"sphProperties");
-
     std::cout << "Reading particles from " << runTime.startTimeName()
               << (runTime.restoredState() ? " (restart)" : "") << "\n";
     sph::ParticleCloud cloud;
@@ -162,15 +145,66 @@ void run(sph::Application& app)
     // Fields other applications wrote into the time folder (ligamentCount's
     // structure labels, say) describe that time only: carried forward they
     // would be stale in every later folder.
+    const std::vector<std::string> dropped = cloud.removeExtraFields();
+    if (!dropped.empty())
     {
-        const std::vector<std::string> dropped = cloud.removeExtraFields();
-        if (!dropped.empty())
-        {
-            std::cout << "Not carried forward (fields of other applications):";
-            for (const std::string& name : dropped) std::cout << " " << name;
-            std::cout << "\n";
-        }
+        std::cout << "Not carried forward (fields of other applications):";
+        for (const std::string& name : dropped) std::cout << " " << name;
+        std::cout << "\n";
     }
+    return cloud;
+}
+
+//- controlDict's functions, and the ledger's table when the case changes
+//  particles and controlDict does not list one.
+sph::FunctionObjectList readFunctions(const sph::FunctionObject::Context& context)
+{
+    sph::FunctionObjectList functions
+    (
+        sph::Dictionary::fromFile(context.caseDir/"system"/"controlDict"), context
+    );
+    if (context.ledger && !functions.hasType("particleAccounting"))
+    {
+        functions.add("particleAccounting",
+                      sph::Dictionary::fromString("type particleAccounting;", "sphFoam"), context);
+    }
+    return functions;
+}
+
+void printProgress
+(
+    sph::ProgressMeter& progress,
+    const sph::RunTime& runTime,
+    const sph::SphSolver::Statistics& stats,
+    std::size_t nParticles
+)
+{
+    progress.setEndTime(runTime.endTime());
+    // Not measured only when endTime was changed during the run: then the
+    // error the last correction acted on.
+    const bool measured = !std::isnan(stats.finalMaxDensityError);
+    std::cout << progress.line(runTime.timeIndex(), runTime.value(), runTime.deltaT0(),
+                               nParticles,
+                               measured ? stats.finalMaxDensityError : stats.maxDensityError,
+                               measured ? stats.finalMeanDensityError : stats.meanDensityError)
+              << std::flush;
+}
+
+void solve(const sph::Application& app)
+{
+    const fs::path& caseDir = app.casePath();
+    sph::removeIncompleteTimeFolders(caseDir);
+
+    sph::Profiler profiler;
+    sph::RunTime runTime(caseDir);
+
+    const auto sphSchemes = sph::Dictionary::fromFile(caseDir/"system"/"sphSchemes");
+    const auto sphSolution = sph::Dictionary::fromFile(caseDir/"system"/"sphSolution");
+    const auto transport = sph::Dictionary::fromFile(caseDir/"constant"/"transportProperties");
+    const auto g = sph::Dictionary::fromFile(caseDir/"constant"/"g");
+    const auto sphProperties = sph::Dictionary::fromFile(caseDir/"constant"/"sphProperties");
+
+    sph::ParticleCloud cloud = readStartCloud(caseDir, runTime, profiler);
 
     sph::SphSolver solver(cloud, sphSchemes, sphSolution, transport, g, sphProperties, &profiler);
     if (runTime.restoredState())
@@ -199,16 +233,8 @@ void run(sph::Application& app)
     sph::reportUnused(sphSolution);
     sph::reportUnused(g);
 
-    const sph::FunctionObject::Context context{caseDir, runTime.startTimeName(), cloud.name(),
-                                               runTime.writeOptions(),
-                                               ledger ? &*ledger : nullptr};
-    sph::FunctionObjectList functions(sph::Dictionary::fromFile(caseDir/"system"/"controlDict"),
-                                      context);
-    if (ledger && !functions.hasType("particleAccounting"))
-    {
-        functions.add("particleAccounting",
-                      sph::Dictionary::fromString("type particleAccounting;", "sphFoam"), context);
-    }
+    sph::FunctionObjectList functions = readFunctions({caseDir, runTime.startTimeName(),
+        cloud.name(), runTime.writeOptions(), ledger ? &*ledger : nullptr});
 
     std::cout << "\nStarting time loop\n\n" << std::flush;
     sph::ProgressMeter progress(runTime.value(), runTime.endTime(), runTime.timeIndex());
@@ -274,15 +300,7 @@ void run(sph::Application& app)
 
         if (runTime.timeIndex() % runTime.logInterval() == 0 || !runTime.run())
         {
-            progress.setEndTime(runTime.endTime());
-            // Not measured only when endTime was changed during the run:
-            // then the error the last correction acted on.
-            const bool measured = !std::isnan(stats.finalMaxDensityError);
-            std::cout << progress.line(runTime.timeIndex(), runTime.value(), runTime.deltaT0(),
-                                       cloud.size(),
-                                       measured ? stats.finalMaxDensityError : stats.maxDensityError,
-                                       measured ? stats.finalMeanDensityError : stats.meanDensityError)
-                      << std::flush;
+            printProgress(progress, runTime, stats, cloud.size());
         }
     }
 
@@ -297,6 +315,23 @@ void run(sph::Application& app)
               << " on " << omp_get_max_threads() << " threads (" << particleSteps
               << " particle-steps)\n\n"
               << profiler.table() << "\n";
+}
+
+void run(sph::Application& app)
+{
+    if (app.found("postProcess"))
+    {
+        sph::postProcess(app);
+        return;
+    }
+    for (const char* option : {"func", "check", "time", "latestTime", "noZero"})
+    {
+        if (app.found(option))
+        {
+            throw sph::Error(std::string("-") + option + " is an option of -postProcess");
+        }
+    }
+    solve(app);
 }
 
 } // namespace
