@@ -5,7 +5,7 @@ add_executable(postProcess postProcess/postProcess.cpp)
 target_link_libraries(postProcess PRIVATE sphFunctionObjects)
 
 add_executable(vtkExport vtkExport/vtkExport.cpp)
-target_link_libraries(vtkExport PRIVATE sphVtkIO)
+target_link_libraries(vtkExport PRIVATE sphFunctionObjects)
 
 add_executable(surgeFront surgeFront/surgeFront.cpp)
 target_link_libraries(surgeFront PRIVATE sphPost)

@@ -1,7 +1,8 @@
 #include "vtkIO/CaseVtkExport.hpp"
 
-#include "core/error/error.hpp"
 #include "core/io/FieldIO.hpp"
+
+#include <algorithm>
 
 namespace sph
 {
@@ -13,8 +14,7 @@ CaseVtkExport::CaseVtkExport(const std::filesystem::path& caseDir,
     caseDir_(caseDir),
     caseName_(caseName),
     opts_(opts),
-    vtkDir_(caseDir/"VTK"),
-    allTimes_(listTimes(caseDir))
+    vtkDir_(caseDir/opts.directory)
 {
     vtpOptions_.fields = opts.fields;
     vtpOptions_.ascii = opts.ascii;
@@ -36,19 +36,21 @@ std::filesystem::path CaseVtkExport::collectionFile() const
 
 std::size_t CaseVtkExport::indexOf(const TimeInstant& time) const
 {
-    for (std::size_t i = 0; i < allTimes_.size(); ++i)
-    {
-        if (allTimes_[i].name == time.name) return i;
-    }
-    throw Error("time " + time.name + " is not a time folder of case "
-              + caseDir_.string());
+    std::vector<double> times{time.value};
+    for (const TimeInstant& t : listTimes(caseDir_)) times.push_back(t.value);
+    for (const PvdCollection::DataSet& d : collection_.dataSets()) times.push_back(d.time);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    return std::size_t(std::lower_bound(times.begin(), times.end(), time.value) - times.begin());
 }
 
 CaseVtkExport::Written CaseVtkExport::write(const TimeInstant& time)
 {
-    const ParticleCloud cloud =
-        readCloudFields(cloudPath(caseDir_, time.name, opts_.cloud));
+    return write(readCloudFields(cloudPath(caseDir_, time.name, opts_.cloud)), time);
+}
 
+CaseVtkExport::Written CaseVtkExport::write(const ParticleCloud& cloud, const TimeInstant& time)
+{
     std::filesystem::create_directories(vtkDir_);
     const std::string fileName =
         caseName_ + "_" + std::to_string(indexOf(time)) + ".vtp";

@@ -5,10 +5,12 @@ Description
         VTK/<case>_<index>.vtp   one per time (see CloudVtp)
         VTK/<case>.pvd           the series, with physical times
 
-    index is the position of the time in the case's full list of time
-    folders, so the files of a partial export (-latestTime, -time) keep
-    the names a full export gives them, and the .pvd merges with what an
-    earlier export wrote.
+    index is the position of the time among the case's time folders and
+    the times the .pvd already lists, so the files of a partial export
+    (-latestTime, -time) keep the names a full export gives them, the .pvd
+    merges with what an earlier export wrote, and during a solve neither a
+    time without a folder nor a folder purgeWrite removes moves the names
+    of the others.
 
     Periodic copies come from constant/sphProperties (see SectorRotation):
     the full circle, or a chosen angle.
@@ -48,6 +50,7 @@ public:
         bool ascii = false;
         Copies copies = Copies::none;
         double fillAngle = 360;              // [deg], for Copies::fillAngle
+        std::filesystem::path directory = "VTK";    // relative to the case
     };
 
     //- What one write() produced.
@@ -59,20 +62,23 @@ public:
         int copies;
     };
 
-    //- Reads the case's time list and, if copies are asked for, its
-    //  periodic rotation (sph::Error/IOError if it has none, or if the
+    //- Reads the .pvd already written and, if copies are asked for, the
+    //  case's periodic rotation (sph::Error/IOError if it has none, or if the
     //  sector angle does not divide the full circle).
     CaseVtkExport(const std::filesystem::path& caseDir,
                   const std::string& caseName,
                   const Options& opts);
 
-    //- <case>/VTK
+    //- <case>/VTK (Options::directory)
     const std::filesystem::path& directory() const { return vtkDir_; }
     //- <case>/VTK/<case>.pvd
     std::filesystem::path collectionFile() const;
 
-    //- Export the cloud of one time of the case.
+    //- Export the cloud of one time folder of the case.
     Written write(const TimeInstant& time);
+
+    //- Export a cloud at time (whose folder need not exist).
+    Written write(const ParticleCloud& cloud, const TimeInstant& time);
 
     //- Write the .pvd: the earlier entries merged with those written here.
     void writeCollection();
@@ -82,11 +88,11 @@ private:
     std::string caseName_;
     Options opts_;
     std::filesystem::path vtkDir_;
-    std::vector<TimeInstant> allTimes_;
     VtpWriteOptions vtpOptions_;
     PvdCollection collection_;
 
-    //- Position of the time in the case's time list.
+    //- The time's index (see above); the folders are listed again at each
+    //  call since a solve writes them as it goes.
     std::size_t indexOf(const TimeInstant& time) const;
 };
 

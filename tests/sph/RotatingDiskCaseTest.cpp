@@ -14,10 +14,13 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -105,6 +108,20 @@ std::vector<std::vector<double>> readTable(const fs::path& file)
         rows.push_back(row);
     }
     return rows;
+}
+
+//- (timestep, file) of each DataSet of a .pvd.
+std::vector<std::pair<double, std::string>> readPvd(const fs::path& file)
+{
+    const std::string text = test::readText(file);
+    const std::regex dataSet("<DataSet timestep=\"([^\"]*)\"[^>]* file=\"([^\"]*)\"");
+    std::vector<std::pair<double, std::string>> entries;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), dataSet);
+         it != std::sregex_iterator(); ++it)
+    {
+        entries.emplace_back(std::stod((*it)[1].str()), (*it)[2].str());
+    }
+    return entries;
 }
 
 } // namespace
@@ -268,4 +285,89 @@ TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWritten
     EXPECT_EQ(test::runApplication("postProcess", dir, "-func ligamentCuont"), 1);
     EXPECT_NE(test::readText(dir/"log.postProcess").find("types: filmProfile ligamentCount"),
               std::string::npos) << test::readText(dir/"log.postProcess");
+}
+
+
+TEST(RotatingDiskCase, vtkExportDuringTheSolveEqualsTheUtilityOnTheWrittenTimes)
+{
+    // vtkExport in controlDict's functions writes each written time's .vtp,
+    // with the structure fields ligamentCount (before it) added to the
+    // folder, and rewrites the .pvd at every time; the utility run on the
+    // written times afterwards writes the same bytes. An export every 10th
+    // step has no folders: its files keep the names of the written times
+    // free, and purgeWrite's removals move no name.
+    ASSERT_TRUE(fs::exists(sphFoam)) << "build sphFoam first: " << sphFoam;
+    test::TemporaryDirectory tmp("rotatingDiskVtkExport");
+    const fs::path dir = tmp.path()/"case";
+    writeCase(dir);
+    std::ofstream(dir/"system"/"controlDict", std::ios::app)
+        << "functions {"
+           " ligamentCount { type ligamentCount; writeFields yes; }"
+           " vtk { type vtkExport; fillAngle 60; }"
+           " steps { type vtkExport; writeControl timeStep; writeInterval 10; fields (U rho); } }\n";
+    ASSERT_EQ(runSolver(dir), 0) << test::readText(dir/"log.sphFoam");
+    const std::string log = test::readText(dir/"log.sphFoam");
+    EXPECT_NE(log.find("vtk: "), std::string::npos) << log;
+    EXPECT_NE(log.find("    writing VTK/vtk/case_4.vtp and VTK/vtk/case.pvd"), std::string::npos)
+        << log;
+
+    ASSERT_EQ(test::runApplication("vtkExport", dir, "-noZero -fillAngle 60"), 0)
+        << test::readText(dir/"log.vtkExport");
+    const std::vector<std::string> written{"0.0005", "0.001", "0.0015", "0.002"};
+    const auto duringSolve = readPvd(dir/"VTK"/"vtk"/"case.pvd");
+    ASSERT_EQ(duringSolve.size(), written.size());
+    EXPECT_EQ(test::readText(dir/"VTK"/"vtk"/"case.pvd"), test::readText(dir/"VTK"/"case.pvd"));
+    for (std::size_t k = 0; k < written.size(); ++k)
+    {
+        const std::string file = "case_" + std::to_string(k + 1) + ".vtp";
+        EXPECT_EQ(duringSolve[k], std::make_pair(std::stod(written[k]), file));
+        const std::string vtp = test::readText(dir/"VTK"/"vtk"/file);
+        EXPECT_EQ(vtp, test::readText(dir/"VTK"/file)) << file;
+        const std::size_t particles = readCloudFields(cloudPath(dir, written[k])).size();
+        EXPECT_NE(vtp.find("NumberOfPoints=\"" + std::to_string(2*particles) + "\""),
+                  std::string::npos) << file << ": " << particles << " particles and a copy";
+        EXPECT_NE(vtp.find("Name=\"structureType\""), std::string::npos) << file;
+    }
+    EXPECT_FALSE(fs::exists(dir/"VTK"/"vtk"/"case.pvd.writing"));
+
+    // Every 10th step, in memory: U and rho only, one file a step.
+    const auto steps = readPvd(dir/"VTK"/"steps"/"case.pvd");
+    const std::size_t nSteps = std::stoul(log.substr(log.find(": ", log.find("End at time")) + 2));
+    ASSERT_EQ(steps.size(), nSteps/10);
+    std::set<std::string> files;
+    for (std::size_t k = 0; k < steps.size(); ++k)
+    {
+        if (k > 0)
+        {
+            EXPECT_LT(steps[k - 1].first, steps[k].first);
+        }
+        files.insert(steps[k].second);
+        const std::string vtp = test::readText(dir/"VTK"/"steps"/steps[k].second);
+        EXPECT_NE(vtp.find("Name=\"rho\""), std::string::npos) << steps[k].second;
+        EXPECT_EQ(vtp.find("Name=\"origId\""), std::string::npos) << steps[k].second;
+    }
+    EXPECT_EQ(files.size(), steps.size());
+    ASSERT_EQ(test::runApplication("postProcess", dir, "-func steps -time 0.001"), 0)
+        << test::readText(dir/"log.postProcess");
+    const auto added = readPvd(dir/"VTK"/"steps"/"case.pvd");
+    for (const auto& entry : added) files.insert(entry.second);
+    EXPECT_EQ(files.size(), added.size()) << "a file name used twice";
+    EXPECT_EQ(std::count_if(added.begin(), added.end(),
+                            [](const auto& e) { return e.first == 0.001; }), 1);
+
+    // purgeWrite 1: the written times' files all stay listed.
+    const fs::path purged = tmp.path()/"purged";
+    writeCase(purged);
+    std::ofstream(purged/"system"/"controlDict", std::ios::app)
+        << "purgeWrite 1; functions { vtkExport { type vtkExport; } }\n";
+    ASSERT_EQ(runSolver(purged), 0) << test::readText(purged/"log.sphFoam");
+    ASSERT_FALSE(fs::exists(purged/"0.0015"));
+    const auto kept = readPvd(purged/"VTK"/"purged.pvd");
+    ASSERT_EQ(kept.size(), written.size());
+    for (std::size_t k = 0; k < written.size(); ++k)
+    {
+        EXPECT_EQ(kept[k], std::make_pair(std::stod(written[k]),
+                                          "purged_" + std::to_string(k + 1) + ".vtp"));
+        EXPECT_TRUE(fs::exists(purged/"VTK"/kept[k].second));
+    }
 }

@@ -532,3 +532,34 @@ TEST(PeriodicCopies, noCopiesWithoutTheOptionEvenInASectorCase)
     EXPECT_EQ(poly->GetNumberOfPoints(), vtkIdType(nParticles));
     EXPECT_EQ(poly->GetPointData()->GetArray("copyIndex"), nullptr);
 }
+
+TEST(CaseVtkExport, timesWithoutFoldersAndRemovedFoldersMoveNoName)
+{
+    // A solve's export: a time between two written ones has no folder, and
+    // purgeWrite removes folders behind the run; the times listed keep
+    // their names and the new ones take the next.
+    sph::test::TemporaryCase tc("sphVtkIO-solve");
+    writeTime(tc.path(), "0", makeCloud(50));
+    const auto pvd = tc.path()/"VTK"/(tc.name() + ".pvd");
+
+    sph::CaseVtkExport vtk(tc.path(), tc.name(), {});
+    EXPECT_EQ(vtk.write(makeCloud(51), {0.5, "0.5"}).file.filename(), tc.name() + "_1.vtp");
+    writeTime(tc.path(), "1", makeCloud(52));
+    EXPECT_EQ(vtk.write({1, "1"}).file.filename(), tc.name() + "_2.vtp");
+    vtk.writeCollection();
+    fs::remove_all(tc.path()/"1");
+    writeTime(tc.path(), "2", makeCloud(53));
+    EXPECT_EQ(vtk.write({2, "2"}).file.filename(), tc.name() + "_3.vtp");
+    vtk.writeCollection();
+
+    const auto entries = readPvd(pvd);
+    ASSERT_EQ(entries.size(), 3u);
+    EXPECT_EQ(entries[0].time, 0.5);
+    expectSameFields(makeCloud(51), readVtp(tc.path()/"VTK"/entries[0].file));
+    EXPECT_EQ(entries[2].file, tc.name() + "_3.vtp");
+
+    // A later export of the folders left keeps to those names.
+    sph::CaseVtkExport again(tc.path(), tc.name(), {});
+    EXPECT_EQ(again.write({0, "0"}).file.filename(), tc.name() + "_0.vtp");
+    EXPECT_EQ(again.write({2, "2"}).file.filename(), tc.name() + "_3.vtp");
+}
