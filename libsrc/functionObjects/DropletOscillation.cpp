@@ -57,7 +57,7 @@ public:
     :
         FunctionObject(name, context),
         c_(readCaseConstants(caseDir())),
-        sigma_(readSigma())
+        sigma_(readSurfaceTension(caseDir(), "the droplet's theory"))
     {}
 
     void execute(const ParticleCloud& cloud, const TimeInstant& t, bool) override
@@ -128,18 +128,6 @@ private:
     std::vector<scalar> t_, D_;
     std::vector<Vector3> extent_;
     std::optional<PostProcessingFile> dat_;     // the table as it grows
-
-    scalar readSigma() const
-    {
-        const Dictionary transport =
-            Dictionary::fromFile(caseDir()/"constant"/"transportProperties");
-        const scalar sigma = transport.getOrDefault<double>("sigma", 0);
-        if (!(sigma > 0))
-        {
-            transport.fail("sigma", "the droplet's theory needs the surface tension sigma > 0");
-        }
-        return sigma;
-    }
 
     static std::vector<std::string> columns()
     {

@@ -65,7 +65,7 @@ public:
     :
         FunctionObject(name, context),
         c_(readCaseConstants(caseDir())),
-        sigma_(readSigma()),
+        sigma_(readSurfaceTension(caseDir(), "the jet's theory")),
         sphProperties_(Dictionary::fromFile(caseDir()/"constant"/"sphProperties")),
         settings_(JetBreakupSettings::read(dict, sphProperties_, c_.l0))
     {}
@@ -179,18 +179,6 @@ private:
     std::vector<double> t_, drops_, satellites_, ratio_, neckMin_, neckMax_, amplitude_;
     std::vector<std::size_t> lastDrops_;
     std::optional<PostProcessingFile> dat_;     // the table as it grows
-
-    scalar readSigma() const
-    {
-        const Dictionary transport =
-            Dictionary::fromFile(caseDir()/"constant"/"transportProperties");
-        const scalar sigma = transport.getOrDefault<double>("sigma", 0);
-        if (!(sigma > 0))
-        {
-            transport.fail("sigma", "the jet's theory needs the surface tension sigma > 0");
-        }
-        return sigma;
-    }
 
     static std::vector<std::string> columns()
     {

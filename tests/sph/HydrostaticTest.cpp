@@ -23,15 +23,7 @@ TEST(Hydrostatic, columnSettlesWithFlatSurfaceAndNoPenetration)
     const double l0 = d.l0;
     const double H = 12*l0;
     const double W = 6*l0;
-    ParticleCloud cloud;
-    test::fillBox(cloud, Vector3(-3*l0, 0, -3*l0), Vector3(W + 3*l0, 3*l0, 0), l0, d.rho0,
-                  ParticleKind::solid);
-    test::fillBox(cloud, Vector3(-3*l0, 0, 0), Vector3(0, 3*l0, H + 3*l0), l0, d.rho0,
-                  ParticleKind::solid);
-    test::fillBox(cloud, Vector3(W, 0, 0), Vector3(W + 3*l0, 3*l0, H + 3*l0), l0, d.rho0,
-                  ParticleKind::solid);
-    test::fillBox(cloud, Vector3::Zero(), Vector3(W, 3*l0, H), l0, d.rho0,
-                  ParticleKind::fluid);
+    ParticleCloud cloud = test::columnInTank(d, W, H);
 
     SphSolver solver(cloud, d.sphSchemes(), d.sphSolution(), d.transportProperties(),
                      d.gravity(), d.sphProperties());

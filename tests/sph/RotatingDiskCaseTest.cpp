@@ -88,6 +88,12 @@ void writeCase(const fs::path& dir, bool surfaceTension = false)
     writeCloudFields(cloud, cloudPath(dir, "0"), "0/lagrangian/particles", WriteOptions());
 }
 
+//- controlDict's functions { entries }.
+void addFunctions(const fs::path& dir, const std::string& entries)
+{
+    std::ofstream(dir/"system"/"controlDict", std::ios::app) << "functions {" << entries << " }\n";
+}
+
 int runSolver(const fs::path& dir, int threads = 2)
 {
     return test::runApplication("sphFoam", dir, "", "OMP_NUM_THREADS=" + std::to_string(threads));
@@ -227,14 +233,13 @@ TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWritten
     test::TemporaryDirectory tmp("rotatingDiskFunctions");
     const fs::path dir = tmp.path()/"case";
     writeCase(dir);
-    std::ofstream(dir/"system"/"controlDict", std::ios::app)
-        << "functions {"
-           " film { type filmProfile; radialRange (0.031 0.035); binWidth 1;"
-           " heightRange (0 0.004); }"
-           " ligamentCount { type ligamentCount; }"
-           " everyFifthStep { type ligamentCount; writeControl timeStep; writeInterval 5; }"
-           " everyMillisecond { type ligamentCount; writeControl runTime; writeInterval 0.001; }"
-           " failing { type ligamentCount; writeControl writeTime; writeInterval 2; } }\n";
+    addFunctions(dir,
+        " film { type filmProfile; radialRange (0.031 0.035); binWidth 1;"
+        " heightRange (0 0.004); }"
+        " ligamentCount { type ligamentCount; }"
+        " everyFifthStep { type ligamentCount; writeControl timeStep; writeInterval 5; }"
+        " everyMillisecond { type ligamentCount; writeControl runTime; writeInterval 0.001; }"
+        " failing { type ligamentCount; writeControl writeTime; writeInterval 2; }");
     // A file where the failing object's second table must go.
     fs::create_directories(dir/"postProcessing"/"failing");
     test::writeText(dir/"postProcessing"/"failing"/"0.002", "in the way\n");
@@ -314,11 +319,10 @@ TEST(RotatingDiskCase, vtkExportDuringTheSolveEqualsTheUtilityOnTheWrittenTimes)
     test::TemporaryDirectory tmp("rotatingDiskVtkExport");
     const fs::path dir = tmp.path()/"case";
     writeCase(dir);
-    std::ofstream(dir/"system"/"controlDict", std::ios::app)
-        << "functions {"
-           " ligamentCount { type ligamentCount; writeFields yes; }"
-           " vtk { type vtkExport; fillAngle 60; }"
-           " steps { type vtkExport; writeControl timeStep; writeInterval 10; fields (U rho); } }\n";
+    addFunctions(dir,
+        " ligamentCount { type ligamentCount; writeFields yes; }"
+        " vtk { type vtkExport; fillAngle 60; }"
+        " steps { type vtkExport; writeControl timeStep; writeInterval 10; fields (U rho); }");
     ASSERT_EQ(runSolver(dir), 0) << test::readText(dir/"log.sphFoam");
     const std::string log = test::readText(dir/"log.sphFoam");
     EXPECT_NE(log.find("vtk: "), std::string::npos) << log;

@@ -156,14 +156,7 @@ TEST(ValidationFunctionObjects, hydrostaticCheckDuringTheSolveEqualsTheUtilityOn
     d.nu = 1e-2;
     d.periodic = "depth { transformType translational; separationVector (0 0.03 0); }";
     const double l0 = d.l0, H = 12*l0, W = 6*l0;
-    ParticleCloud cloud;
-    test::fillBox(cloud, Vector3(-3*l0, 0, -3*l0), Vector3(W + 3*l0, 3*l0, 0), l0, d.rho0,
-                  ParticleKind::solid);
-    test::fillBox(cloud, Vector3(-3*l0, 0, 0), Vector3(0, 3*l0, H + 3*l0), l0, d.rho0,
-                  ParticleKind::solid);
-    test::fillBox(cloud, Vector3(W, 0, 0), Vector3(W + 3*l0, 3*l0, H + 3*l0), l0, d.rho0,
-                  ParticleKind::solid);
-    test::fillBox(cloud, Vector3::Zero(), Vector3(W, 3*l0, H), l0, d.rho0, ParticleKind::fluid);
+    ParticleCloud cloud = test::columnInTank(d, W, H);
     const std::string entries = "columnWidth 2; surfaceLayer 3;";
     writeCase(tc.path(), d, cloud,
               "endTime 0.1; deltaT 5e-4; adjustTimeStep no; writeControl timeStep;"

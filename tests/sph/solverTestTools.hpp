@@ -109,6 +109,22 @@ inline void fillBox(ParticleCloud& cloud, const Vector3& lo, const Vector3& hi,
                 cloud.push_back(lo + l0*Vector3(i + 0.5, j + 0.5, k + 0.5), u, rho0, kind);
 }
 
+//- Water W wide, 3 l0 deep and H high at rest in a tank with 3 wall
+//  layers (a full kernel support) below and on both sides.
+inline ParticleCloud columnInTank(const SolverDicts& d, double W, double H)
+{
+    ParticleCloud cloud;
+    const double l0 = d.l0;
+    fillBox(cloud, Vector3(-3*l0, 0, -3*l0), Vector3(W + 3*l0, 3*l0, 0), l0, d.rho0,
+            ParticleKind::solid);
+    fillBox(cloud, Vector3(-3*l0, 0, 0), Vector3(0, 3*l0, H + 3*l0), l0, d.rho0,
+            ParticleKind::solid);
+    fillBox(cloud, Vector3(W, 0, 0), Vector3(W + 3*l0, 3*l0, H + 3*l0), l0, d.rho0,
+            ParticleKind::solid);
+    fillBox(cloud, Vector3::Zero(), Vector3(W, 3*l0, H), l0, d.rho0, ParticleKind::fluid);
+    return cloud;
+}
+
 //- A small dam-break-like case: a fluid block in the corner of a tank,
 //  periodic in y, so that particles move, lists are rebuilt and particles
 //  are re-sorted during the run.

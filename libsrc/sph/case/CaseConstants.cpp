@@ -91,4 +91,16 @@ CaseConstants readCaseConstants(const std::filesystem::path& caseDir)
     return CaseConstants::read(sphProperties, transport, &g, false);
 }
 
+
+scalar readSurfaceTension(const std::filesystem::path& caseDir, const std::string& what)
+{
+    const auto transport = Dictionary::fromFile(caseDir/"constant"/"transportProperties");
+    const scalar sigma = transport.getOrDefault<double>("sigma", 0);
+    if (!(sigma > 0))
+    {
+        transport.fail("sigma", what + " needs the surface tension sigma > 0");
+    }
+    return sigma;
+}
+
 } // namespace sph

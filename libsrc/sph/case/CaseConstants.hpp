@@ -26,6 +26,7 @@ Usage
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace sph
 {
@@ -60,5 +61,9 @@ struct CaseConstants
 //- From the case's files, for a post-processor: constant/g is optional
 //  (zero gravity when absent), and so are nu and mu.
 CaseConstants readCaseConstants(const std::filesystem::path& caseDir);
+
+//- sigma of the case's transportProperties, for an analysis whose theory
+//  needs it (`what`, in the error at the keyword when it is absent or 0).
+scalar readSurfaceTension(const std::filesystem::path& caseDir, const std::string& what);
 
 } // namespace sph
