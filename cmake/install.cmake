@@ -35,6 +35,8 @@ sph_collect_executables(${PROJECT_SOURCE_DIR}/applications sphApplications)
 # folders (VTK, Boost), which CMake otherwise drops at install.
 set_target_properties(${sphApplications} PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
 install(TARGETS ${sphApplications} RUNTIME DESTINATION bin)
+# The VTK writer that the applications load on their first VTK file.
+install(TARGETS sphVtpWriter LIBRARY DESTINATION lib)
 
 install(FILES etc/bashrc etc/RunFunctions etc/dependencies DESTINATION etc)
 install(PROGRAMS etc/installDependencies DESTINATION etc)
