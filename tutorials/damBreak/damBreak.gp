@@ -1,7 +1,14 @@
 # Surge front of the dam break against Martin & Moyce (1952), Table 2.
 # Run from the case folder after surgeFront: gnuplot damBreak.gp
-set terminal pngcairo size 900,650 enhanced font ',11'
-set output 'damBreak.png'
+# outFile, width, height and fontSize (optional: gnuplot -e "outFile='F.png';
+# width=640; height=420; fontSize=9" ...) draw it elsewhere at another size,
+# as tests/benchmarks/docFigures does for the docs.
+if (!exists("outFile")) outFile = 'damBreak.png'
+if (!exists("width")) width = 900
+if (!exists("height")) height = 650
+if (!exists("fontSize")) fontSize = 11
+set terminal pngcairo size width,height enhanced font sprintf(',%g', fontSize)
+set output outFile
 set title "Dam break, column a wide and 2a high: surge front"
 set xlabel 'T = t (2g/a)^{1/2}'
 set ylabel 'Z = x_{front}/a'

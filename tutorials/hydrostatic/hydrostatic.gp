@@ -1,7 +1,14 @@
 # A water column at rest: speed, density error and surface flatness in time.
 # Run from the case folder after hydrostaticCheck: gnuplot hydrostatic.gp
-set terminal pngcairo size 900,900 enhanced font ',11'
-set output 'hydrostatic.png'
+# outFile, width, height and fontSize (optional: gnuplot -e "outFile='F.png';
+# width=640; height=420; fontSize=9" ...) draw it elsewhere at another size,
+# as tests/benchmarks/docFigures does for the docs.
+if (!exists("outFile")) outFile = 'hydrostatic.png'
+if (!exists("width")) width = 900
+if (!exists("height")) height = 900
+if (!exists("fontSize")) fontSize = 11
+set terminal pngcairo size width,height enhanced font sprintf(',%g', fontSize)
+set output outFile
 dat = system('ls postProcessing/hydrostaticCheck/*/hydrostaticCheck.dat | head -n 1')
 set multiplot layout 3,1 title 'Hydrostatic column: the limits of the test are dashed'
 set grid

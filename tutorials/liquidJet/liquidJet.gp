@@ -1,8 +1,15 @@
 # Neck radius, mode amplitude and drop count of the jet against time, with
 # Rayleigh's growth and the fastest mode's drop count.
 # Run from the case folder after jetBreakup: gnuplot liquidJet.gp
-set terminal pngcairo size 900,1100 enhanced font ',11'
-set output 'liquidJet.png'
+# outFile, width, height and fontSize (optional: gnuplot -e "outFile='F.png';
+# width=640; height=420; fontSize=9" ...) draw it elsewhere at another size,
+# as tests/benchmarks/docFigures does for the docs.
+if (!exists("outFile")) outFile = 'liquidJet.png'
+if (!exists("width")) width = 900
+if (!exists("height")) height = 1100
+if (!exists("fontSize")) fontSize = 11
+set terminal pngcairo size width,height enhanced font sprintf(',%g', fontSize)
+set output outFile
 dir = system('ls -d postProcessing/jetBreakup/* | head -n 1')
 dat = dir . '/jetBreakup.dat'
 growth = dir . '/growthRate.dat'

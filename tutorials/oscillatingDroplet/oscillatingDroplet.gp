@@ -1,7 +1,14 @@
 # Extent and deformation of the droplet against time, Rayleigh's period marked.
 # Run from the case folder after dropletOscillation: gnuplot oscillatingDroplet.gp
-set terminal pngcairo size 900,800 enhanced font ',11'
-set output 'oscillatingDroplet.png'
+# outFile, width, height and fontSize (optional: gnuplot -e "outFile='F.png';
+# width=640; height=420; fontSize=9" ...) draw it elsewhere at another size,
+# as tests/benchmarks/docFigures does for the docs.
+if (!exists("outFile")) outFile = 'oscillatingDroplet.png'
+if (!exists("width")) width = 900
+if (!exists("height")) height = 800
+if (!exists("fontSize")) fontSize = 11
+set terminal pngcairo size width,height enhanced font sprintf(',%g', fontSize)
+set output outFile
 dat = system('ls postProcessing/dropletOscillation/*/dropletOscillation.dat | head -n 1')
 # The header comments carry the theory: "Rayleigh period <T> s; ..." and
 # "<N> fluid particles, R = <R> m ...".

@@ -1,8 +1,15 @@
 # Start-up Poiseuille flow: velocity profiles across the gap against the series solution of
 # Morris, Fox & Zhu (1997) at several times.
 # Run from the case folder after channelProfile: gnuplot poiseuille.gp
-set terminal pngcairo size 900,650 enhanced font ',11'
-set output 'poiseuille.png'
+# outFile, width, height and fontSize (optional: gnuplot -e "outFile='F.png';
+# width=640; height=420; fontSize=9" ...) draw it elsewhere at another size,
+# as tests/benchmarks/docFigures does for the docs.
+if (!exists("outFile")) outFile = 'poiseuille.png'
+if (!exists("width")) width = 900
+if (!exists("height")) height = 650
+if (!exists("fontSize")) fontSize = 11
+set terminal pngcairo size width,height enhanced font sprintf(',%g', fontSize)
+set output outFile
 set title "Start-up Poiseuille flow, L = 1 mm, {/Symbol n} = 10^{-6} m^2/s: lines Morris et al. (1997), points sphFoam"
 set xlabel 'y [mm]'
 set ylabel 'u [{/Symbol m}m/s]'

@@ -3,8 +3,15 @@
 # Run from the tutorial folder after Allrun's cases:
 #     gnuplot -e "factors='0.5 1 2'" sessileDrop.gp
 if (!exists("factors")) factors = '0.5 1 2'
-set terminal pngcairo size 900,800 enhanced font ',11'
-set output 'sessileDrop.png'
+# outFile, width, height and fontSize (optional: gnuplot -e "outFile='F.png';
+# width=640; height=420; fontSize=9" ...) draw it elsewhere at another size,
+# as tests/benchmarks/docFigures does for the docs.
+if (!exists("outFile")) outFile = 'sessileDrop.png'
+if (!exists("width")) width = 900
+if (!exists("height")) height = 800
+if (!exists("fontSize")) fontSize = 11
+set terminal pngcairo size width,height enhanced font sprintf(',%g', fontSize)
+set output outFile
 dat(w) = sprintf('wetting%s/postProcessing/sessileDrop/0/sessileDrop.dat', w)
 # The header carries "cos theta = <c>"; the angle when c < 1.
 youngCos(w) = real(system("sed -n 's/.*cos theta = \\([-0-9.]*\\).*/\\1/p' " . dat(w) . " | head -n 1"))
