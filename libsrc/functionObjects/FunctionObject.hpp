@@ -75,8 +75,9 @@ public:
 
     const std::string& name() const { return name_; }
 
-    //- The particles at time t. written: t's folder holds exactly these
-    //  particles (an object may add fields to it).
+    //- The particles at time t. written: t's folder holds these particles
+    //  (exactly in binary; ascii rounds them to writePrecision), and an
+    //  object may add fields to it.
     virtual void execute(const ParticleCloud& cloud, const TimeInstant& t, bool written) = 0;
 
     //- After the last time: finish the tables, print a summary.

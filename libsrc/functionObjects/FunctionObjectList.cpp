@@ -2,6 +2,7 @@
 
 #include "core/error/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -20,6 +21,18 @@ long multiplesPassed(double t, double interval)
     return long(std::floor(t/interval + 1e-9));
 }
 
+// controlDict's functions, or null without one; anything but a dictionary
+// is an error (a list would otherwise run nothing without a word).
+const Dictionary* findFunctions(const Dictionary& controlDict)
+{
+    if (controlDict.found("functions") && !controlDict.isDict("functions"))
+    {
+        controlDict.fail("functions", "expected a dictionary of function objects,"
+                         " functions { name { type ...; } }");
+    }
+    return controlDict.findDict("functions");
+}
+
 } // namespace
 
 FunctionObjectList::FunctionObjectList
@@ -28,7 +41,7 @@ FunctionObjectList::FunctionObjectList
     const FunctionObject::Context& context
 )
 {
-    const Dictionary* functions = controlDict.findDict("functions");
+    const Dictionary* functions = findFunctions(controlDict);
     if (!functions) return;
     for (const std::string& name : functions->keys())
     {
@@ -48,9 +61,18 @@ FunctionObjectList::FunctionObjectList
     const std::function<void(Dictionary&)>& amend
 )
 {
-    const Dictionary* functions = controlDict.findDict("functions");
-    for (const std::string& name : names)
+    const Dictionary* functions = findFunctions(controlDict);
+    for (std::size_t n = 0; n < names.size(); ++n)
     {
+        const std::string& name = names[n];
+        if (std::find(names.begin(), names.begin() + n, name) != names.begin() + n)
+        {
+            throw Error("-func " + name + " is given twice: its tables would be one file");
+        }
+        if (functions && functions->found(name) && !functions->isDict(name))
+        {
+            functions->fail(name, "expected a function object's dictionary { type ...; }");
+        }
         if (functions && functions->isDict(name))
         {
             Dictionary dict = functions->subDict(name);
@@ -76,7 +98,7 @@ FunctionObjectList::FunctionObjectList
         }
         if (amend) amend(dict);
         Entry e;
-        e.type = dict.getOrDefault<std::string>("type", name);
+        e.type = type;
         try
         {
             e.object = FunctionObject::New(name, dict, context, name);
@@ -186,10 +208,21 @@ void FunctionObjectList::executeAll(const ParticleCloud& cloud, const TimeInstan
 
 void FunctionObjectList::end()
 {
+    std::string failures;
     for (Entry& e : entries_)
     {
-        if (!e.failed) e.object->end();
+        if (e.failed) continue;
+        try
+        {
+            e.object->end();
+        }
+        catch (const std::exception& err)
+        {
+            failures += std::string(failures.empty() ? "" : "; ") + e.object->name() + ": "
+                      + err.what();
+        }
     }
+    if (!failures.empty()) throw Error(failures);
 }
 
 void FunctionObjectList::check() const
@@ -202,7 +235,7 @@ void FunctionObjectList::check() const
             e.object->check();
             std::cout << e.object->name() << ": check passed\n";
         }
-        catch (const Error& err)
+        catch (const std::exception& err)
         {
             failures += std::string(failures.empty() ? "" : "; ") + err.what();
         }

@@ -56,6 +56,7 @@ public:
     //- On a written time: every object.
     void executeAll(const ParticleCloud& cloud, const TimeInstant& t);
 
+    //- Every object's end; throws sph::Error listing each that failed.
     void end();
 
     //- Every object's check; throws sph::Error listing each that failed.

@@ -61,6 +61,11 @@ public:
                   elapsed > 0 ? double(ledger.created())/elapsed : 0.0});
     }
 
+    void end() override
+    {
+        dat_.close();
+    }
+
 private:
     PostProcessingFile dat_;
     long rows_ = 0;

@@ -41,12 +41,8 @@ public:
     void execute(const ParticleCloud& cloud, const TimeInstant& t, bool written) override
     {
         const fs::path cloudDir = cloudPath(caseDir(), t.name, context().cloudName);
-        // A written time is listed at its folder's value, as an export of
-        // the folders lists it (the clock may differ in the last digits).
-        const TimeInstant time{written ? parseTimeName(t.name).value_or(t.value) : t.value,
-                               t.name};
         const CaseVtkExport::Written w = written && folderHasMore(cloud, cloudDir)
-                                       ? vtk_.write(time) : vtk_.write(cloud, time);
+                                       ? vtk_.write(t) : vtk_.write(cloud, t);
         vtk_.writeCollection();
 
         std::cout << name() << ": " << w.particles << " particles";

@@ -16,6 +16,7 @@ CaseVtkExport::CaseVtkExport(const std::filesystem::path& caseDir,
     opts_(opts),
     vtkDir_(caseDir/opts.directory)
 {
+    loadVtpWriter();
     vtpOptions_.fields = opts.fields;
     vtpOptions_.ascii = opts.ascii;
     if (opts.copies != Copies::none)

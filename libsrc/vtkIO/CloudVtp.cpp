@@ -82,11 +82,17 @@ WriteVtp loadWriter()
 
 } // namespace
 
+WriteVtp loadVtpWriter()
+{
+    static const WriteVtp write = loadWriter();
+    return write;
+}
+
 std::size_t writeCloudVtp(const ParticleCloud& cloud,
                           const std::filesystem::path& file,
                           const VtpWriteOptions& opts)
 {
-    static const WriteVtp write = loadWriter();
+    const WriteVtp write = loadVtpWriter();
     return write(cloud, file, selectFields(cloud, opts.fields), copyMotions(opts),
                  opts.periodic.has_value(), opts.ascii);
 }

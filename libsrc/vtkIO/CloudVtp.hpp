@@ -25,6 +25,7 @@ Description
 
 #include "core/fields/ParticleCloud.hpp"
 #include "vtkIO/SectorRotation.hpp"
+#include "vtkIO/VtpWriter.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -49,6 +50,12 @@ struct VtpWriteOptions
     bool ascii = false;
     std::optional<PeriodicCopies> periodic;
 };
+
+//- Loads VTK's writer module (libsphVtpWriter.so) if not yet loaded, as the
+//  first file does: an exporter calls it at its start, so that a missing
+//  module stops a solve before its first step, not at its first export.
+//  Throws sph::Error naming the folders searched.
+WriteVtp loadVtpWriter();
 
 //- Write the cloud to file; returns the number of points written
 //  (particles times one plus the number of copies). Throws sph::Error if a

@@ -271,6 +271,16 @@ TEST(RotatingDiskCase, functionObjectsDuringTheSolveEqualPostProcessOfTheWritten
     EXPECT_EQ(readTable(dir/"postProcessing"/"ligamentCount"/"0.0005"/"ligamentCount.dat"),
               duringSolve);
 
+    // postProcess from time 0 keeps the solve's series and writes its own beside it.
+    const std::string series = test::readText(dir/"postProcessing"/"ligamentCount"/"0"
+                                              /"ligamentCount.dat");
+    ASSERT_EQ(test::runApplication("postProcess", dir, "-func ligamentCount"), 0)
+        << test::readText(dir/"log.postProcess");
+    EXPECT_EQ(test::readText(dir/"postProcessing"/"ligamentCount"/"0"/"ligamentCount.dat"),
+              series);
+    EXPECT_EQ(readTable(dir/"postProcessing"/"ligamentCount"/"0"/"ligamentCount_1.dat").size(),
+              5u);
+
     // The solver as postProcess, on one time.
     ASSERT_EQ(test::runApplication("sphFoam", dir, "-postProcess -func ligamentCount -time 0.002"),
               0) << test::readText(dir/"log.sphFoam");

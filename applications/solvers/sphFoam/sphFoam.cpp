@@ -171,6 +171,20 @@ sph::FunctionObjectList readFunctions(const sph::FunctionObject::Context& contex
     return functions;
 }
 
+//- The objects' final tables; a failure there is reported, and leaves the
+//  solve's result standing.
+void endFunctions(sph::FunctionObjectList& functions)
+{
+    try
+    {
+        functions.end();
+    }
+    catch (const sph::Error& err)
+    {
+        sph::warning(std::string("function objects at the end of the run: ") + err.what());
+    }
+}
+
 void printProgress
 (
     sph::ProgressMeter& progress,
@@ -272,6 +286,7 @@ void solve(const sph::Application& app)
             (
                 caseDir, runTime.timeName(), cloud, runTime.writeOptions(), report
             );
+            endFunctions(functions);
             throw sph::Error
             (
                 report.message() + "; the state at failure is in "
@@ -304,7 +319,7 @@ void solve(const sph::Application& app)
         }
     }
 
-    functions.end();
+    endFunctions(functions);
 
     const long steps = runTime.timeIndex() - firstStep;
     const double elapsed = profiler.elapsed();

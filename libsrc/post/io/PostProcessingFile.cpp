@@ -37,6 +37,17 @@ PostProcessingFile::PostProcessingFile
     }
     std::error_code ec;
     std::filesystem::create_directories(path_.parent_path(), ec);
+    if (writing_ == Writing::rowByRow && std::filesystem::exists(path_))
+    {
+        // A series of an earlier run (the solve's dense rows, say) is kept:
+        // the new one goes beside it, as OpenFOAM's tables do.
+        const std::filesystem::path stem = path_.stem(), ext = path_.extension();
+        for (int k = 1; std::filesystem::exists(path_); ++k)
+        {
+            path_ = path_.parent_path()/(stem.string() + "_" + std::to_string(k) + ext.string());
+        }
+        tmp_ = path_;
+    }
     os_.open(tmp_, std::ios::trunc);
     if (!os_)
     {
@@ -92,7 +103,11 @@ void PostProcessingFile::row(const std::vector<double>& values)
         os_ << std::setw(width_) << v;
     }
     os_ << '\n';
-    if (writing_ == Writing::rowByRow) os_.flush();
+    if (writing_ == Writing::rowByRow)
+    {
+        os_.flush();
+        if (!os_) throw Error("cannot write " + path_.string());
+    }
 }
 
 void PostProcessingFile::close()

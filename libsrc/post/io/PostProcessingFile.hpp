@@ -9,7 +9,9 @@ Description
     A table of one time is written under a temporary name and renamed when
     closed, so a plot never reads half a table; a table that grows during
     a run (rowByRow: a function object's time series) is written in place,
-    each row flushed, and kept whatever ends the run.
+    each row flushed, and kept whatever ends the run; it never replaces an
+    existing table: a second series of the same folder goes to
+    <file>_1.dat, <file>_2.dat, ...
 
 Usage
     \verbatim

@@ -22,7 +22,6 @@ ParticleAccounting::ParticleAccounting
     scalar mass
 )
 :
-    mass_(mass),
     initial_(long(cloud.size()))
 {
     if (!readState(caseDir/startTime, cloud))
@@ -38,11 +37,16 @@ ParticleAccounting::ParticleAccounting
 ParticleAccounting ParticleAccounting::read(const fs::path& timeDir, const ParticleCloud& cloud)
 {
     ParticleAccounting ledger;
+    const fs::path state = timeDir/"uniform"/"particleAccounting";
     if (!ledger.readState(timeDir, cloud))
     {
-        throw Error("no particle ledger " + (timeDir/"uniform"/"particleAccounting").string()
-                    + " (sphFoam writes it with every time folder of a case with inflow or"
-                      " sinks)");
+        throw Error("no particle ledger " + state.string() + " (sphFoam writes it with every"
+                    " time folder of a case with inflow or sinks)");
+    }
+    if (!(ledger.mass_ > 0))
+    {
+        throw Error(state.string() + ": no particle mass (a ledger of an older sphFoam);"
+                    " rerun the solve to rebuild the table");
     }
     return ledger;
 }
@@ -58,6 +62,8 @@ bool ParticleAccounting::readState(const fs::path& timeDir, const ParticleCloud&
     created_ = dict.get<long>("created");
     removed_ = dict.get<long>("removed");
     t0_ = dict.get<double>("startTime");
+    // Absent in a ledger written before it recorded the mass (the solver
+    // has its own; read() requires it).
     mass_ = dict.getOrDefault<double>("mass", 0);
     if (imbalance(cloud) != 0)
     {
