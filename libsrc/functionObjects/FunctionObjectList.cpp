@@ -1,10 +1,12 @@
 #include "functionObjects/FunctionObjectList.hpp"
 
 #include "core/error/error.hpp"
+#include "core/time/RunTime.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 
 namespace fs = std::filesystem;
 
@@ -150,7 +152,7 @@ bool FunctionObjectList::hasType(const std::string& type) const
     return false;
 }
 
-bool FunctionObjectList::due(Entry& e, long timeIndex, const TimeInstant& t, bool written) const
+bool FunctionObjectList::due(Entry& e, long timeIndex, double t, bool written) const
 {
     switch (e.control)
     {
@@ -160,7 +162,7 @@ bool FunctionObjectList::due(Entry& e, long timeIndex, const TimeInstant& t, boo
             return written && ++e.writes % long(e.interval) == 0;
         case Control::runTime:
         {
-            const long k = multiplesPassed(t.value, e.interval);
+            const long k = multiplesPassed(t, e.interval);
             if (k <= e.multiples) return false;
             e.multiples = k;
             return true;
@@ -169,31 +171,34 @@ bool FunctionObjectList::due(Entry& e, long timeIndex, const TimeInstant& t, boo
     return false;
 }
 
-void FunctionObjectList::execute
-(
-    const ParticleCloud& cloud,
-    long timeIndex,
-    const TimeInstant& t,
-    bool written
-)
+void FunctionObjectList::execute(const ParticleCloud& cloud, const RunTime& runTime)
 {
-    // At a written time the objects get the time as postProcess reads it
-    // back, the value of the folder's name, as they get the particles as
-    // written: an analysis that the last bit of a time can move (a fit's
-    // grid search) then gives the same during the solve and after it.
-    const TimeInstant at{written ? parseTimeName(t.name).value_or(t.value) : t.value, t.name};
+    const bool written = runTime.writeTime();
+    // Made for the first object due only: the name is formatted text, and
+    // most steps run no object. At a written time the objects get the time
+    // as postProcess reads it back, the value of the folder's name, as they
+    // get the particles as written: an analysis that the last bit of a time
+    // can move (a fit's grid search) then gives the same during the solve
+    // and after it.
+    std::optional<TimeInstant> at;
     for (Entry& e : entries_)
     {
-        if (e.failed || !due(e, timeIndex, t, written)) continue;
+        if (e.failed || !due(e, runTime.timeIndex(), runTime.value(), written)) continue;
+        if (!at)
+        {
+            const std::string name = runTime.timeName();
+            at = TimeInstant{written ? parseTimeName(name).value_or(runTime.value())
+                                     : runTime.value(), name};
+        }
         try
         {
-            e.object->execute(cloud, at, written);
+            e.object->execute(cloud, *at, written);
         }
         catch (const std::exception& err)
         {
             e.failed = true;
             std::cout << "--> function object " << e.object->name() << " failed at time "
-                      << t.name << ": " << err.what() << "\n    switched off; the run goes on\n";
+                      << at->name << ": " << err.what() << "\n    switched off; the run goes on\n";
         }
     }
 }

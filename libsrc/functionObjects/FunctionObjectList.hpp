@@ -26,6 +26,8 @@ Description
 namespace sph
 {
 
+class RunTime;
+
 class FunctionObjectList
 {
 public:
@@ -48,10 +50,9 @@ public:
     bool empty() const { return entries_.empty(); }
     std::size_t size() const { return entries_.size(); }
 
-    //- During a solve, after step timeIndex reached t (written: t's
-    //  folder was just written from these particles; the objects then get
-    //  the time of the folder's name, as postProcess reads it).
-    void execute(const ParticleCloud& cloud, long timeIndex, const TimeInstant& t, bool written);
+    //- During a solve, after the step runTime has just reached (its
+    //  folder, if a write time, written from these particles).
+    void execute(const ParticleCloud& cloud, const RunTime& runTime);
 
     //- On a written time: every object.
     void executeAll(const ParticleCloud& cloud, const TimeInstant& t);
@@ -78,7 +79,7 @@ private:
 
     std::vector<Entry> entries_;
 
-    bool due(Entry& e, long timeIndex, const TimeInstant& t, bool written) const;
+    bool due(Entry& e, long timeIndex, double t, bool written) const;
 };
 
 } // namespace sph

@@ -309,8 +309,7 @@ void solve(const sph::Application& app)
         if (!functions.empty())
         {
             auto timer = profiler.scope(sph::Phase::functionObjects);
-            functions.execute(cloud, runTime.timeIndex(), {runTime.value(), runTime.timeName()},
-                              runTime.writeTime());
+            functions.execute(cloud, runTime);
         }
 
         if (runTime.timeIndex() % runTime.logInterval() == 0 || !runTime.run())
